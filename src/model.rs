@@ -15,7 +15,7 @@ use crate::interference::{Cmtsvt, Interference, Padthe};
 use crate::rotor::flapping::{self, FlapProperties};
 use crate::rotor::{BladeElementInput, RotorGrid, RotorLoads, SectionModel, blade_element};
 use std::f64::consts::PI;
-use std::sync::{Arc, Mutex};
+use std::sync::{Arc, Mutex, OnceLock};
 use thiserror::Error;
 
 /// Where and how the aircraft flies (SI units).
@@ -190,7 +190,13 @@ pub struct Rotorcraft {
     inflow: Box<dyn InflowModel>,
     interference: Option<Box<dyn Interference>>,
     rotors: Vec<RotorData>,
+    /// The same model on a coarser grid, built on first use by trim ([`Self::coarse_twin`]).
+    coarse: OnceLock<Option<Box<Rotorcraft>>>,
 }
+
+/// Azimuth stations of the coarse twin: the first harmonics of inflow and flapping and their
+/// products integrate exactly on 8 points, so in hover the twin's trim is the full grid's.
+const COARSE_AZIMUTH_STATIONS: usize = 8;
 
 impl Clone for Rotorcraft {
     fn clone(&self) -> Self {
@@ -303,7 +309,27 @@ impl Rotorcraft {
             inflow,
             interference,
             rotors,
+            coarse: OnceLock::new(),
         })
+    }
+
+    /// This model with fewer azimuth stations, or None when it already has few. Trim solves on it
+    /// first: its solution and Jacobian start the full-grid Newton, which then needs few
+    /// full-grid evaluations. The answer is always the full grid's.
+    pub fn coarse_twin(&self) -> Option<&Rotorcraft> {
+        self.coarse
+            .get_or_init(|| {
+                let model = &self.aircraft.model;
+                if 2 * COARSE_AZIMUTH_STATIONS > model.azimuth_stations {
+                    return None;
+                }
+                let mut aircraft = self.aircraft.clone();
+                aircraft.model.azimuth_stations = COARSE_AZIMUTH_STATIONS;
+                Self::with_effects(aircraft, self.effects.clone(), self.inflow_choice)
+                    .ok()
+                    .map(Box::new)
+            })
+            .as_deref()
     }
 
     pub fn aircraft(&self) -> &Aircraft {
@@ -505,17 +531,20 @@ impl Rotorcraft {
         flows: &[DiscFlow],
         out: &mut [RotorLoads],
     ) {
-        self.rotor_loads_with_elements(op, controls, states, flows, out, None);
+        self.rotor_loads_with_elements(op, controls, states, flows, None, out, None);
     }
 
     /// [`Self::rotor_loads`], also writing dC_T per element of every rotor into `elements` when
-    /// given (load projection of Peters–He).
+    /// given (load projection of Peters–He). Flapping rotors solve their flap balance unless
+    /// `flapping` holds their angles (coning, cosine, sine), as trim does.
+    #[allow(clippy::too_many_arguments)]
     fn rotor_loads_with_elements(
         &self,
         op: &OperatingPoint,
         controls: &Controls,
         states: &[f64],
         flows: &[DiscFlow],
+        flapping: Option<&[[f64; 3]]>,
         out: &mut [RotorLoads],
         mut elements: Option<&mut [Vec<f64>]>,
     ) {
@@ -545,8 +574,11 @@ impl Rotorcraft {
                 e[i].resize(r.grid.element_count(), 0.0);
                 e[i].as_mut_slice()
             });
-            out[i] = match &r.flap {
-                Some(flap) => flapping::solve(
+            out[i] = match (&r.flap, flapping) {
+                (Some(flap), Some(held)) => {
+                    flapping::evaluate_at(&r.grid, &input, flap, held[i], lift_out)
+                }
+                (Some(flap), None) => flapping::solve(
                     &r.grid,
                     &input,
                     flap,
@@ -554,7 +586,7 @@ impl Rotorcraft {
                     op.omega[i],
                     lift_out,
                 ),
-                None => blade_element::evaluate(&r.grid, &input, lift_out),
+                (None, _) => blade_element::evaluate(&r.grid, &input, lift_out),
             };
         }
     }
@@ -566,6 +598,7 @@ impl Rotorcraft {
         op: &OperatingPoint,
         controls: &Controls,
         states: &[f64],
+        flapping: Option<&[[f64; 3]]>,
         loads: &mut [RotorLoads],
     ) -> (Flows, Option<Vec<Vec<f64>>>) {
         let flows = self.coupled_flows(op, states);
@@ -575,6 +608,7 @@ impl Rotorcraft {
             controls,
             states,
             &flows,
+            flapping,
             loads,
             elements.as_deref_mut(),
         );
@@ -590,8 +624,23 @@ impl Rotorcraft {
         loads: &mut [RotorLoads],
         residual: &mut [f64],
     ) {
+        self.steady_residual_at_flapping(op, controls, states, None, loads, residual);
+    }
+
+    /// [`Self::steady_residual`] with the flap angles of flapping rotors held at `flapping`
+    /// (None: solved); `loads[i].flapping` then holds them, and [`Self::flap_residual`] says how
+    /// far they are from the flap balance.
+    pub fn steady_residual_at_flapping(
+        &self,
+        op: &OperatingPoint,
+        controls: &Controls,
+        states: &[f64],
+        flapping: Option<&[[f64; 3]]>,
+        loads: &mut [RotorLoads],
+        residual: &mut [f64],
+    ) {
         let per = self.inflow.state_count();
-        let (flows, elements) = self.loads_at(op, controls, states, loads);
+        let (flows, elements) = self.loads_at(op, controls, states, flapping, loads);
         let mut buffer = [0.0; MAX_STATES_PER_ROTOR];
         let steady = &mut buffer[..per];
         for i in 0..self.rotors.len() {
@@ -617,7 +666,7 @@ impl Rotorcraft {
         rates: &mut [f64],
     ) {
         let per = self.inflow.state_count();
-        let (flows, elements) = self.loads_at(op, controls, states, loads);
+        let (flows, elements) = self.loads_at(op, controls, states, None, loads);
         for i in 0..self.rotors.len() {
             let range = i * per..(i + 1) * per;
             match &elements {
@@ -680,11 +729,50 @@ impl Rotorcraft {
         controls: &Controls,
         states: &[f64],
     ) -> AircraftLoads {
+        self.aircraft_loads_at_flapping(op, controls, states, None)
+    }
+
+    /// [`Self::aircraft_loads`] with the flap angles held (None: solved), as trim returns them.
+    pub fn aircraft_loads_at_flapping(
+        &self,
+        op: &OperatingPoint,
+        controls: &Controls,
+        states: &[f64],
+        flapping: Option<&[[f64; 3]]>,
+    ) -> AircraftLoads {
         let n = self.rotors.len();
         let flows = self.coupled_flows(op, states);
         let mut coefficients = vec![RotorLoads::default(); n];
-        self.rotor_loads(op, controls, states, &flows, &mut coefficients);
+        self.rotor_loads_with_elements(
+            op,
+            controls,
+            states,
+            &flows,
+            flapping,
+            &mut coefficients,
+            None,
+        );
         self.dimensional(op, states, &flows, &coefficients)
+    }
+
+    /// Whether rotor `i` flaps (has flap properties and flapping is on).
+    pub fn flaps(&self, i: usize) -> bool {
+        self.rotors[i].flap.is_some()
+    }
+
+    /// Flap-balance residual of rotor `i` for loads evaluated at held flap angles
+    /// ([`flapping::balance_residual`]); zero for a rigid hub.
+    pub fn flap_residual(&self, op: &OperatingPoint, i: usize, loads: &RotorLoads) -> [f64; 3] {
+        match &self.rotors[i].flap {
+            Some(flap) => flapping::balance_residual(
+                flap,
+                op.condition.air.density,
+                op.omega[i],
+                loads.flapping,
+                loads,
+            ),
+            None => [0.0; 3],
+        }
     }
 
     /// Convert nondimensional loads to SI and account for the power (tail rotor, drivetrain).

@@ -87,26 +87,9 @@ pub fn solve(
     omega: f64,
     lift_out: Option<&mut [f64]>,
 ) -> RotorLoads {
-    let nu2 = props.frequency_squared(omega);
-    let gain = props.aerodynamic_gain(density);
-    let preload = props.spring_frequency_squared(omega) * props.precone;
-    let e = props.hinge_offset;
-    let with = |b: [f64; 3]| BladeElementInput {
-        flapping: Some(Flapping {
-            coning: b[0],
-            cosine: b[1],
-            sine: b[2],
-            hinge_offset: e,
-        }),
-        ..*input
-    };
-    let residual = |b: [f64; 3], loads: &RotorLoads| {
-        [
-            nu2 * b[0] - gain * loads.flap_moment[0] - preload,
-            (nu2 - 1.0) * b[1] - gain * loads.flap_moment[1],
-            (nu2 - 1.0) * b[2] - gain * loads.flap_moment[2],
-        ]
-    };
+    let with = |b: [f64; 3], out: Option<&mut [f64]>| evaluate_at(grid, input, props, b, out);
+    let residual =
+        |b: [f64; 3], loads: &RotorLoads| balance_residual(props, density, omega, b, loads);
     let axisymmetric = input.advance_ratio == 0.0
         && input.cyclic_cosine == 0.0
         && input.cyclic_sine == 0.0
@@ -114,22 +97,24 @@ pub fn solve(
             | matches!(input.induced, blade_element::InducedField::Bemt { .. });
     if axisymmetric {
         // Coning does not change the hover flow: one evaluation fixes it.
-        let mut loads = blade_element::evaluate(grid, &with([0.0; 3]), lift_out);
-        loads.flapping = [(gain * loads.flap_moment[0] + preload) / nu2, 0.0, 0.0];
+        let mut loads = with([0.0; 3], lift_out);
+        // The coning that zeroes the balance: its residual at β = 0 is −(G·m0 + preload), per ν².
+        let coning = -residual([0.0; 3], &loads)[0] / props.frequency_squared(omega);
+        loads.flapping = [coning, 0.0, 0.0];
         return loads;
     }
     // Start from the ν = 1 hover answer: the disc follows the cyclic with 90° lag. Newton's first
     // Jacobian by forward differences, then Broyden rank-one updates (one evaluation per step):
     // the balance is nearly linear in β, so the first Jacobian stays good.
     let mut b = [0.0, -input.cyclic_sine, input.cyclic_cosine];
-    let mut loads = blade_element::evaluate(grid, &with(b), None);
+    let mut loads = with(b, None);
     let mut r = residual(b, &loads);
     const STEP: f64 = 1e-7;
     let mut jacobian = [[0.0; 3]; 3];
     for j in 0..3 {
         let mut bj = b;
         bj[j] += STEP;
-        let rj = residual(bj, &blade_element::evaluate(grid, &with(bj), None));
+        let rj = residual(bj, &with(bj, None));
         for i in 0..3 {
             jacobian[i][j] = (rj[i] - r[i]) / STEP;
         }
@@ -145,7 +130,7 @@ pub fn solve(
         if next.iter().any(|v| !v.is_finite()) {
             break;
         }
-        let next_loads = blade_element::evaluate(grid, &with(next), None);
+        let next_loads = with(next, None);
         let next_r = residual(next, &next_loads);
         // Broyden: J += (Δr − J Δb) Δbᵀ / (Δbᵀ Δb).
         let step_norm: f64 = delta.iter().map(|d| d * d).sum();
@@ -163,9 +148,51 @@ pub fn solve(
         r = next_r;
     }
     if let Some(out) = lift_out {
-        loads = blade_element::evaluate(grid, &with(b), Some(out));
+        loads = with(b, Some(out));
     }
     loads.flapping = b;
+    loads
+}
+
+/// Residual of the first-harmonic flap balance (coning, cosine, sine) for flap angles `beta` and the
+/// loads evaluated at them: zero when `beta` solves the flap equation (module doc).
+pub fn balance_residual(
+    props: &FlapProperties,
+    density: f64,
+    omega: f64,
+    beta: [f64; 3],
+    loads: &RotorLoads,
+) -> [f64; 3] {
+    let nu2 = props.frequency_squared(omega);
+    let gain = props.aerodynamic_gain(density);
+    let preload = props.spring_frequency_squared(omega) * props.precone;
+    [
+        nu2 * beta[0] - gain * loads.flap_moment[0] - preload,
+        (nu2 - 1.0) * beta[1] - gain * loads.flap_moment[1],
+        (nu2 - 1.0) * beta[2] - gain * loads.flap_moment[2],
+    ]
+}
+
+/// Loads with the flap angles held at `beta` (no balance solve): trim solves the balance
+/// together with the collective and inflow, one blade-element sweep per evaluation.
+pub fn evaluate_at(
+    grid: &RotorGrid,
+    input: &BladeElementInput,
+    props: &FlapProperties,
+    beta: [f64; 3],
+    lift_out: Option<&mut [f64]>,
+) -> RotorLoads {
+    let held = BladeElementInput {
+        flapping: Some(Flapping {
+            coning: beta[0],
+            cosine: beta[1],
+            sine: beta[2],
+            hinge_offset: props.hinge_offset,
+        }),
+        ..*input
+    };
+    let mut loads = blade_element::evaluate(grid, &held, lift_out);
+    loads.flapping = beta;
     loads
 }
 

@@ -10,9 +10,11 @@ pub mod brent;
 pub mod newton;
 
 use crate::model::{
-    AircraftLoads, Controls, FlightCondition, ModelError, OperatingPoint, Rotorcraft,
+    AircraftLoads, Controls, FlightCondition, MAX_ROTORS, MAX_STATES_PER_ROTOR, ModelError,
+    OperatingPoint, Rotorcraft,
 };
 use crate::rotor::RotorLoads;
+use nalgebra::DVector;
 use thiserror::Error;
 
 /// Collective range searched [rad] at 0.75 R.
@@ -78,16 +80,35 @@ pub fn trim_at(
         Some((c, s)) if s.len() == model.state_count() => (c, s.to_vec()),
         _ => (model.collective_guess(op), model.momentum_states(op)),
     };
-    let solved = match newton::solve_joint(&problem, collective0, &states0) {
-        Ok(solution) => Ok(solution),
-        Err(_) => brent_fallback(&problem, collective0, &states0),
-    }?;
-    let (collective, states, iterations) = solved;
+    let start = problem.pack(collective0, &states0, &[[0.0; 3]; MAX_ROTORS]);
+    // Two stages: Newton on the coarse twin (cheap sweeps) lands close to the answer with a good
+    // Jacobian; the full grid then converges from there in a few Broyden steps. Either stage
+    // failing falls back to the plain full-grid Newton, then to the bracketed search.
+    let staged = model.coarse_twin().and_then(|coarse| {
+        let coarse_problem = TrimProblem::new(coarse, op);
+        let first = newton::solve_joint(&coarse_problem, start.clone(), None).ok()?;
+        newton::solve_joint(&problem, first.unknowns, first.jacobian).ok()
+    });
+    let solved = match staged.or_else(|| newton::solve_joint(&problem, start, None).ok()) {
+        Some(solution) => {
+            let mut states = vec![0.0; model.state_count()];
+            let mut flapping = [[0.0; 3]; MAX_ROTORS];
+            let collective = problem.unpack(&solution.unknowns, &mut states, &mut flapping);
+            let held = (!problem.flapping.is_empty()).then_some(flapping);
+            (collective, states, held, solution.iterations)
+        }
+        None => {
+            let (collective, states, iterations) = brent_fallback(&problem, collective0, &states0)?;
+            (collective, states, None, iterations)
+        }
+    };
+    let (collective, states, held, iterations) = solved;
     let controls = Controls {
         collective,
         ..Default::default()
     };
-    let loads = model.aircraft_loads(op, &controls, &states);
+    let loads =
+        model.aircraft_loads_at_flapping(op, &controls, &states, held.as_ref().map(|h| &h[..]));
     Ok(TrimResult {
         converged: true,
         iterations,
@@ -99,12 +120,17 @@ pub fn trim_at(
     })
 }
 
-/// The residuals trim drives to zero, with the active-state bookkeeping.
+/// The residuals trim drives to zero, with the bookkeeping of the unknowns: the collective, the
+/// active inflow states, and the flap angles of rotors whose flap balance is solved with them.
 pub struct TrimProblem<'a> {
     pub model: &'a Rotorcraft,
     pub op: &'a OperatingPoint,
     /// Indices of the inflow states solved for (others pinned to zero in axisymmetric flight).
     pub active: Vec<usize>,
+    /// Rotors whose (coning, cosine, sine) flap angles are unknowns of the joint solve. Off the
+    /// axisymmetric hover the flap balance would otherwise be a Newton solve inside every
+    /// evaluation (about eight sweeps instead of one).
+    pub flapping: Vec<usize>,
     /// Thrust unit [N] that scales the force residual to C_T size.
     pub force_scale: f64,
 }
@@ -118,15 +144,92 @@ impl<'a> TrimProblem<'a> {
                 !axisymmetric || model.inflow_model().is_axisymmetric_state(k % per.max(1))
             })
             .collect();
+        let flapping = if axisymmetric {
+            Vec::new()
+        } else {
+            (0..model.rotor_count())
+                .filter(|&i| model.flaps(i))
+                .collect()
+        };
         Self {
             model,
             op,
             active,
+            flapping,
             force_scale: op.thrust_unit(0),
         }
     }
 
-    /// Vertical-force residual (C_T units) and the steady inflow residual of the active states.
+    /// Number of unknowns of the joint solve.
+    pub fn unknown_count(&self) -> usize {
+        1 + self.active.len() + 3 * self.flapping.len()
+    }
+
+    /// Unknown vector from a collective, all states and per-rotor flap angles.
+    pub fn pack(&self, collective: f64, states: &[f64], flapping: &[[f64; 3]]) -> DVector<f64> {
+        let mut z = DVector::zeros(self.unknown_count());
+        z[0] = collective;
+        for (slot, &k) in self.active.iter().enumerate() {
+            z[1 + slot] = states[k];
+        }
+        let offset = 1 + self.active.len();
+        for (slot, &i) in self.flapping.iter().enumerate() {
+            for h in 0..3 {
+                z[offset + 3 * slot + h] = flapping[i][h];
+            }
+        }
+        z
+    }
+
+    /// Collective of an unknown vector, writing its states (inactive ones zero) and flap angles.
+    pub fn unpack(&self, z: &DVector<f64>, states: &mut [f64], flapping: &mut [[f64; 3]]) -> f64 {
+        states.fill(0.0);
+        for (slot, &k) in self.active.iter().enumerate() {
+            states[k] = z[1 + slot];
+        }
+        let offset = 1 + self.active.len();
+        for (slot, &i) in self.flapping.iter().enumerate() {
+            for h in 0..3 {
+                flapping[i][h] = z[offset + 3 * slot + h];
+            }
+        }
+        z[0]
+    }
+
+    /// All residuals of the joint solve: vertical force (C_T units), steady inflow of the active
+    /// states, and the flap balance of the rotors in [`Self::flapping`].
+    pub fn evaluate(&self, z: &DVector<f64>, loads: &mut [RotorLoads]) -> DVector<f64> {
+        let mut states = [0.0; MAX_ROTORS * MAX_STATES_PER_ROTOR];
+        let states = &mut states[..self.model.state_count()];
+        let mut flapping = [[0.0; 3]; MAX_ROTORS];
+        let collective = self.unpack(z, states, &mut flapping);
+        let controls = Controls {
+            collective,
+            ..Default::default()
+        };
+        let held = (!self.flapping.is_empty()).then_some(&flapping[..]);
+        let mut full = [0.0; MAX_ROTORS * MAX_STATES_PER_ROTOR];
+        let full = &mut full[..states.len()];
+        self.model
+            .steady_residual_at_flapping(self.op, &controls, states, held, loads, full);
+        let mut r = DVector::zeros(self.unknown_count());
+        r[0] =
+            (self.model.vertical_force(self.op, loads) - self.op.required_lift) / self.force_scale;
+        for (slot, &k) in self.active.iter().enumerate() {
+            r[1 + slot] = full[k];
+        }
+        let offset = 1 + self.active.len();
+        for (slot, &i) in self.flapping.iter().enumerate() {
+            let balance = self.model.flap_residual(self.op, i, &loads[i]);
+            for h in 0..3 {
+                r[offset + 3 * slot + h] = balance[h];
+            }
+        }
+        r
+    }
+
+    /// Vertical-force residual (C_T units) and the steady inflow residual of the active states,
+    /// flapping solved inside (the fixed-collective inflow solve).
     pub fn residual(
         &self,
         collective: f64,

@@ -13,75 +13,53 @@ const MAX_ITERATIONS: usize = 30;
 const TOLERANCE: f64 = 1e-13;
 const STEP: f64 = 1e-7;
 
-/// Solve collective and active states together. Returns (collective, states, iterations).
+/// A converged joint solve: the unknowns of the [`TrimProblem`], the Newton iterations taken,
+/// and the last (Broyden-updated) Jacobian, which can start a solve of a finer twin problem (None
+/// when the start was already converged).
+#[derive(Debug, Clone)]
+pub struct JointSolution {
+    pub unknowns: DVector<f64>,
+    pub iterations: usize,
+    pub jacobian: Option<DMatrix<f64>>,
+}
+
+/// Solve all unknowns of the problem together (collective, active states, held flap angles),
+/// from `start`, with `jacobian` as the first Jacobian if given (else forward differences).
 pub fn solve_joint(
     problem: &TrimProblem,
-    collective0: f64,
-    states0: &[f64],
-) -> Result<(f64, Vec<f64>, usize), NewtonFailure> {
-    let n_active = problem.active.len();
-    let n = n_active + 1;
+    start: DVector<f64>,
+    jacobian: Option<DMatrix<f64>>,
+) -> Result<JointSolution, NewtonFailure> {
+    let n = problem.unknown_count();
     let mut loads = vec![RotorLoads::default(); problem.model.rotor_count()];
-    let mut states = states0.to_vec();
-    for (k, s) in states.iter_mut().enumerate() {
-        if !problem.active.contains(&k) {
-            *s = 0.0;
-        }
-    }
-    let mut collective = collective0.clamp(COLLECTIVE_RANGE.0, COLLECTIVE_RANGE.1);
-    let mut inflow_residual = vec![0.0; n_active];
-    let evaluate = |collective: f64,
-                    states: &[f64],
-                    inflow_residual: &mut [f64],
-                    loads: &mut [RotorLoads]|
-     -> DVector<f64> {
-        let force = problem.residual(collective, states, inflow_residual, loads);
-        let mut r = DVector::zeros(n);
-        r[0] = force;
-        for i in 0..n_active {
-            r[i + 1] = inflow_residual[i];
-        }
-        r
-    };
-    let mut r = evaluate(collective, &states, &mut inflow_residual, &mut loads);
-    // A finite-difference Jacobian costs n + 1 rotor evaluations; after the first one, Broyden's
+    let mut z = start;
+    z[0] = z[0].clamp(COLLECTIVE_RANGE.0, COLLECTIVE_RANGE.1);
+    let mut r = problem.evaluate(&z, &mut loads);
+    // A finite-difference Jacobian costs n + 1 evaluations; after the first one, Broyden's
     // rank-one updates keep it current at one evaluation per step. It is rebuilt whenever a full
-    // step fails to reduce the residual.
-    let mut jacobian: Option<DMatrix<f64>> = None;
+    // step fails to halve the residual.
+    let mut jacobian = jacobian.filter(|j| j.nrows() == n && j.ncols() == n);
     for iteration in 1..=MAX_ITERATIONS {
         let norm = r.amax();
         if !norm.is_finite() {
             return Err(NewtonFailure);
         }
         if norm < TOLERANCE {
-            return Ok((collective, states, iteration - 1));
+            return Ok(JointSolution {
+                unknowns: z,
+                iterations: iteration - 1,
+                jacobian,
+            });
         }
-        let j = jacobian.get_or_insert_with(|| {
-            let mut fd = DMatrix::zeros(n, n);
-            for j in 0..n {
-                let (mut c, mut s) = (collective, states.clone());
-                if j == 0 {
-                    c += STEP;
-                } else {
-                    s[problem.active[j - 1]] += STEP;
-                }
-                let rj = evaluate(c, &s, &mut inflow_residual, &mut loads);
-                fd.set_column(j, &((rj - &r) / STEP));
-            }
-            fd
-        });
+        let j = jacobian.get_or_insert_with(|| forward_difference(problem, &z, &r, &mut loads));
         let Some(delta) = j.clone().lu().solve(&(-&r)) else {
             return Err(NewtonFailure);
         };
         // Backtrack until the residual falls (keeps Newton inside its basin).
         let mut scale = 1.0;
         loop {
-            let c_try = collective + scale * delta[0];
-            let mut s_try = states.clone();
-            for (i, &k) in problem.active.iter().enumerate() {
-                s_try[k] += scale * delta[i + 1];
-            }
-            let r_try = evaluate(c_try, &s_try, &mut inflow_residual, &mut loads);
+            let z_try = &z + scale * &delta;
+            let r_try = problem.evaluate(&z_try, &mut loads);
             if r_try.amax().is_finite() && (r_try.amax() < norm || scale < 1.0 / 64.0) {
                 if scale == 1.0 && r_try.amax() < 0.5 * norm {
                     // Broyden: J += (Δr − J Δz) Δzᵀ / (Δzᵀ Δz).
@@ -91,18 +69,35 @@ pub fn solve_joint(
                 } else {
                     jacobian = None;
                 }
-                collective = c_try;
-                states = s_try;
+                z = z_try;
                 r = r_try;
                 break;
             }
             scale *= 0.5;
         }
-        if !(COLLECTIVE_RANGE.0..=COLLECTIVE_RANGE.1).contains(&collective) {
+        if !(COLLECTIVE_RANGE.0..=COLLECTIVE_RANGE.1).contains(&z[0]) {
             return Err(NewtonFailure);
         }
     }
     Err(NewtonFailure)
+}
+
+/// Forward-difference Jacobian of the joint residual at `z` (residual `r` already known).
+fn forward_difference(
+    problem: &TrimProblem,
+    z: &DVector<f64>,
+    r: &DVector<f64>,
+    loads: &mut [RotorLoads],
+) -> DMatrix<f64> {
+    let n = z.len();
+    let mut fd = DMatrix::zeros(n, n);
+    for j in 0..n {
+        let mut zj = z.clone();
+        zj[j] += STEP;
+        let rj = problem.evaluate(&zj, loads);
+        fd.set_column(j, &((rj - r) / STEP));
+    }
+    fd
 }
 
 /// Solve the active inflow states at fixed collective (in place); returns the force residual.
