@@ -186,3 +186,33 @@ fn dragon50_isolated_rotors_miss_an_induced_power_type_effect() {
     assert!(interference.mean_before_pct < -10.0);
     assert!(interference.mean_after_pct.abs() <= 3.0);
 }
+
+/// Tip loss shows mostly in the collective (its signature's collective part is ≈ 1.7 × its power
+/// part on this design), so a fit can lower the held-out misfit while the held-out power RMS
+/// alone rises. Cross-validation judges the fit's own weighted objective: with the held-out power
+/// RMS as the criterion this replicate of the Monte-Carlo (strength 0.1113 = twice the detection
+/// limit, seed 2019) got no verdict despite Holm p = 3e-9 (held-out power RMS 1.039 → 1.051 %).
+#[test]
+fn an_effect_seen_mostly_in_the_collective_passes_cross_validation() {
+    let base = with_hidden(&[]);
+    let data = synthetic(
+        &with_hidden(&[("tip_loss", "strength", 0.1113)]),
+        NOISE,
+        2019,
+    );
+    let d = diagnose(&base, &data, &DiagnoseOptions::default()).unwrap();
+    print_ranking("tip_loss 0.1113", &d);
+    let tip = d.ranking.iter().find(|c| c.effect == "tip_loss").unwrap();
+    let cv = tip.cross_validation.as_ref().unwrap();
+    println!(
+        "   held out: power RMS {:.3} → {:.3} %, weighted SS {:.1} → {:.1}",
+        cv.rms_before_pct, cv.rms_after_pct, cv.weighted_ss_before, cv.weighted_ss_after
+    );
+    assert!(cv.improves && cv.weighted_ss_after < cv.weighted_ss_before);
+    assert_eq!(
+        d.verdict.as_deref(),
+        Some("tip_loss"),
+        "{}",
+        d.verdict_sentence
+    );
+}

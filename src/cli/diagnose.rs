@@ -237,8 +237,13 @@ fn print_diagnosis(d: &Diagnosis) {
         );
         if let Some(cv) = &c.cross_validation {
             println!(
-                "    | held out by {} ({} folds): RMS {:.2} → {:.2} %",
-                cv.grouping, cv.folds, cv.rms_before_pct, cv.rms_after_pct
+                "    | held out by {} ({} folds): power RMS {:.2} → {:.2} %, weighted SS {:.1} → {:.1}",
+                cv.grouping,
+                cv.folds,
+                cv.rms_before_pct,
+                cv.rms_after_pct,
+                cv.weighted_ss_before,
+                cv.weighted_ss_after
             );
         }
         for note in &c.notes {

@@ -53,6 +53,8 @@ pub fn fitted_parameters(effect: &dyn Effect) -> Vec<&'static str> {
 
 /// The value of a fitted parameter at which the effect does nothing, when there is one
 /// (κ = 1, a strength of 0, a lossless drivetrain). Used to scale hidden effects in tests.
+/// `drivetrain_losses` at η = 1 still draws the aircraft's auxiliary power (not fitted): it is
+/// neutral only when the aircraft file has none.
 pub fn neutral_value(effect: &str, parameter: &str) -> Option<f64> {
     match (effect, parameter) {
         ("induced_power_factor", "kappa") | ("drivetrain_losses", "efficiency") => Some(1.0),
@@ -416,6 +418,12 @@ pub struct CrossValidationSummary {
     /// Held-out power RMS [%] of the base model and with the candidate refitted without the fold.
     pub rms_before_pct: f64,
     pub rms_after_pct: f64,
+    /// Held-out sum of squared weighted residuals (power and, when measured, collective rows, in
+    /// noise standard deviations) of the base model and of the candidate: the fit's objective
+    /// out of sample.
+    pub weighted_ss_before: f64,
+    pub weighted_ss_after: f64,
+    /// The held-out weighted sum of squares falls (the criterion a verdict needs).
     pub improves: bool,
 }
 
@@ -980,8 +988,19 @@ pub fn diagnose_with(
             } else {
                 format!(" (not separable on this data from: {})", twins.join(", "))
             };
+            // The fit weighs both rows: an effect seen mostly in the collective may barely move
+            // the power RMS.
+            let collective = match (
+                best.collective_rms_before_deg,
+                best.collective_rms_after_deg,
+            ) {
+                (Some(before), Some(after)) => {
+                    format!(", collective RMS {before:.3}° → {after:.3}°")
+                }
+                _ => String::new(),
+            };
             format!(
-                "missing effect: {} ({}); power RMS {:.2} % → {:.2} %, Holm p = {:.2e}{twins}",
+                "missing effect: {} ({}); power RMS {:.2} % → {:.2} %{collective}, Holm p = {:.2e}{twins}",
                 best.effect,
                 params.join(", "),
                 best.rms_before_pct,
@@ -1118,6 +1137,12 @@ fn inert_reason(
 /// Gauss–Newton step computed without the fold's rows (clamped to the bounds), then predicts the
 /// fold. Exact for a model linear in its parameters, and far cheaper than refitting through trim
 /// per fold.
+///
+/// The candidate "improves" when the held-out weighted sum of squares falls: the fit's own
+/// objective (power and, when measured, collective rows, each over its noise), out of sample.
+/// The held-out power RMS is reported too, but it is not the criterion: an effect whose evidence
+/// is mostly in the collective (tip loss: ‖collective part‖ ≈ 1.7 × ‖power part‖ of its signature
+/// on the T625 hover design) can lower the held-out misfit while the power RMS alone rises.
 fn cross_validate_linearised(
     data: &WeightedData,
     groups: &[String],
@@ -1136,7 +1161,8 @@ fn cross_validate_linearised(
     let n = data.points.len();
     let j = &report.jacobian;
     let r = DMatrix::from_column_slice(report.residuals.len(), 1, &report.residuals);
-    let mut held_out_after = vec![f64::NAN; n];
+    // Every row (power and collective) of every point is held out exactly once.
+    let mut held_out_after = vec![f64::NAN; report.residuals.len()];
     for fold in &folds {
         let train = data.rows_of_points(&fold.train);
         let jt = j.select_rows(train.iter());
@@ -1148,21 +1174,23 @@ fn cross_validate_linearised(
             let p = report.parameters[k];
             step[k] = (p + step[k]).clamp(b.lower, b.upper) - p;
         }
-        for &i in &fold.test {
-            let predicted = r[(i, 0)] + (j.row(i) * &step)[(0, 0)];
-            held_out_after[i] = predicted;
+        for i in data.rows_of_points(&fold.test) {
+            held_out_after[i] = r[(i, 0)] + (j.row(i) * &step)[(0, 0)];
         }
     }
     let scale = 100.0 * data.noise.power_fraction;
     let rms = |v: &[f64]| (v.iter().map(|x| (x * scale).powi(2)).sum::<f64>() / n as f64).sqrt();
-    let before = rms(&base_residuals[..n]);
-    let after = rms(&held_out_after);
+    let sum_of_squares = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>();
+    let weighted_before = sum_of_squares(base_residuals);
+    let weighted_after = sum_of_squares(&held_out_after);
     Some(CrossValidationSummary {
         grouping: grouping.into(),
         folds: folds.len(),
-        rms_before_pct: before,
-        rms_after_pct: after,
-        improves: after < before,
+        rms_before_pct: rms(&base_residuals[..n]),
+        rms_after_pct: rms(&held_out_after[..n]),
+        weighted_ss_before: weighted_before,
+        weighted_ss_after: weighted_after,
+        improves: weighted_after < weighted_before,
     })
 }
 

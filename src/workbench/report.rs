@@ -383,7 +383,7 @@ fn candidates(d: &Diagnosis) -> String {
         "<line x1=\"{before:.1}\" y1=\"24\" x2=\"{before:.1}\" y2=\"{:.1}\" stroke=\"#d22\" stroke-dasharray=\"4 3\"/></svg>",
         height - 4.0
     );
-    s.push_str("<table><tr><th>#</th><th>candidate</th><th>significant</th><th>Holm p</th><th>RMS before → after [%]</th><th>mean after [%]</th><th>parameters (95 % interval)</th><th>held-out RMS [%]</th></tr>");
+    s.push_str("<table><tr><th>#</th><th>candidate</th><th>significant</th><th>Holm p</th><th>RMS before → after [%]</th><th>mean after [%]</th><th>parameters (95 % interval)</th><th>held-out power RMS [%] (weighted sum of squares)</th></tr>");
     for (i, c) in d.ranking.iter().enumerate() {
         let params: Vec<String> = c
             .parameters
@@ -398,8 +398,12 @@ fn candidates(d: &Diagnosis) -> String {
             .as_ref()
             .map(|cv| {
                 format!(
-                    "{:.2} → {:.2} ({})",
-                    cv.rms_before_pct, cv.rms_after_pct, cv.grouping
+                    "{:.2} → {:.2} ({}; weighted SS {:.1} → {:.1})",
+                    cv.rms_before_pct,
+                    cv.rms_after_pct,
+                    cv.grouping,
+                    cv.weighted_ss_before,
+                    cv.weighted_ss_after
                 )
             })
             .unwrap_or_else(|| "-".into());
