@@ -2,7 +2,7 @@
 //! often a hidden effect near its detection limit is named, and how often data without a hidden
 //! effect gets a verdict.
 //!
-//! Each test takes one to two minutes in release on the shared 2-core machine, so they are
+//! Each test takes about 45–50 s in release on the shared 2-core machine, so they are
 //! `#[ignore]`d: `cargo test --release --test workbench_montecarlo -- --ignored --nocapture`.
 
 mod workbench_support;
@@ -130,7 +130,7 @@ fn percent(count: usize) -> f64 {
 }
 
 #[test]
-#[ignore = "about 90 s in release; run with --ignored"]
+#[ignore = "about 45 s in release; run with --ignored"]
 fn recovery_at_twice_the_identification_limit_and_false_positive_rate() {
     let rates = run(Limit::Identification);
     let base = with_hidden(&[]);
@@ -159,14 +159,41 @@ fn recovery_at_twice_the_identification_limit_and_false_positive_rate() {
 }
 
 /// The literal requirement: named in ≥ 95 % of replicates at twice the plain detection
-/// limit. Not reached. Measured (seeded, 50 replicates each): induced_power_factor named 30/50
-/// (download 18), download 25/50 (κ 23) — their hover signatures are nearly parallel even with
-/// the collective (cos 0.999), and with the flagged twin counted both reach 48/50; tip_loss 47/50
-/// (2 null verdicts, 1 κ); ground_effect 50/50, profile_drag_rise 49/50, drivetrain_losses 50/50,
-/// tail_rotor (at κ = 1.3) 50/50. At twice the identification limit every effect is named 50/50
-/// (the test above).
+/// limit. Not reached for κ and download. Measured (seeded, 50 replicates each; "covered": the
+/// fitted parameter's 95 % interval holds the truth, among the replicates that name it):
+///
+/// | hidden effect          | named | named or flagged twin | covered | other verdicts            |
+/// |------------------------|-------|-----------------------|---------|---------------------------|
+/// | induced_power_factor   | 30/50 | 48/50                 | 30/30   | download 18, drag rise 1, tip_loss 1 |
+/// | tip_loss               | 49/50 | 49/50                 | 48/49   | κ 1                       |
+/// | ground_effect          | 50/50 | 50/50                 | 45/50   |                           |
+/// | profile_drag_rise      | 49/50 | 49/50                 | 47/49   | download 1                |
+/// | download               | 25/50 | 48/50                 | 24/25   | κ 23, drag rise 1, tip_loss 1 |
+/// | drivetrain_losses      | 50/50 | 50/50                 | 45/50   |                           |
+/// | tail_rotor (κ = 1.3)   | 50/50 | 50/50                 | 47/50   |                           |
+///
+/// κ and download: their signatures, power and collective rows together, are 1.9° apart
+/// (cos 0.99945; power rows alone 0.999991, collective rows alone 0.99916), so each one's
+/// identification limit is 30 × its detection limit. At twice the detection limit what tells
+/// them apart is 2 × 3.53 / 30 ≈ 0.23 noise σ: a coin toss. A linear-Gaussian stand-in for the
+/// ranking with the same signatures (20 000 draws) names κ 50.5 % (download 42.7 %) and download
+/// 50.2 % (κ 43.5 %).
+///
+/// tip_loss: its closest rival κ is at cos 0.88 (identification limit 2.1 × detection limit), so
+/// twice the detection limit is just under its identification limit, and the signature is 5 %
+/// sub-linear (at strength 0.111 it is 0.948 × the secant to the default the limit scales). The
+/// same stand-in names it 93.9 % (κ 4.9 %, download 1.2 %): 49/50 here is a good draw, and the
+/// expected rate is just under 95 %. Until the held-out check judged the weighted objective (power
+/// and collective rows) instead of the power RMS alone, it also vetoed 2 replicates with Holm p
+/// 3·10⁻⁹ and 4·10⁻⁸, whose evidence is mostly in the collective (47/50 then).
+///
+/// drivetrain_losses: only η is scaled; the aircraft's 45 kW auxiliary power comes with the
+/// switch-on whatever η is, so the hidden signal is 20 × its detection limit, not 2 ×: its 50/50
+/// says nothing about recovery near the limit.
+///
+/// At twice the identification limit every effect is named 50/50 (the test above).
 #[test]
-#[ignore = "not reached: κ 60 %, download 50 %, tip_loss 94 % (see above); about 70 s"]
+#[ignore = "not reached: κ 60 %, download 50 % (see above); about 50 s"]
 fn strict_recovery_at_twice_the_detection_limit() {
     let rates = run(Limit::Detection);
     let low: Vec<String> = rates
