@@ -65,7 +65,9 @@ fn default_value(effect: &str, parameter: &str) -> f64 {
 fn run(limit: Limit) -> Vec<Rates> {
     let base = with_hidden(&[]);
     let limits = limits();
-    let mut hidden: Vec<(String, String, f64)> = SCALED
+    // Every fitted parameter is scaled together from its neutral value towards its default: the
+    // limits are multiples of the switch-on signature, which moves them all.
+    let mut hidden: Vec<(String, Vec<(String, f64)>)> = SCALED
         .iter()
         .map(|&effect| {
             let c = limits.ranking.iter().find(|c| c.effect == effect).unwrap();
@@ -73,25 +75,36 @@ fn run(limit: Limit) -> Vec<Rates> {
                 Limit::Detection => c.detection_limit.unwrap(),
                 Limit::Identification => c.identification_limit.unwrap(),
             };
-            let parameter = fitted_parameters(find(effect).unwrap())[0];
-            let neutral = neutral_value(effect, parameter).unwrap();
-            let value = neutral + 2.0 * multiple * (default_value(effect, parameter) - neutral);
+            let values: Vec<(String, f64)> = fitted_parameters(find(effect).unwrap())
+                .into_iter()
+                .map(|parameter| {
+                    let neutral = neutral_value(effect, parameter).unwrap();
+                    let default = default_value(effect, parameter);
+                    let value = neutral + 2.0 * multiple * (default - neutral);
+                    (parameter.to_string(), value)
+                })
+                .collect();
             println!(
-                "{effect:<22} detection limit {:.4}, identification limit {:.4} (twin {:?}) × default; hidden {parameter} = {value:.5}",
+                "{effect:<22} detection limit {:.4}, identification limit {:.4} (twin {:?}) × default; hidden {values:?}",
                 c.detection_limit.unwrap(),
                 c.identification_limit.unwrap_or(f64::NAN),
                 c.twin
             );
-            (effect.to_string(), parameter.to_string(), value)
+            (effect.to_string(), values)
         })
         .collect();
-    hidden.push(("tail_rotor".into(), "kappa".into(), 1.3));
+    hidden.push(("tail_rotor".into(), vec![("kappa".into(), 1.3)]));
     let options = DiagnoseOptions::default();
     hidden
         .iter()
         .enumerate()
-        .map(|(index, (effect, parameter, value))| {
-            let truth = with_hidden(&[(effect.as_str(), parameter.as_str(), *value)]);
+        .map(|(index, (effect, values))| {
+            let settings: Vec<(&str, &str, f64)> = values
+                .iter()
+                .map(|(parameter, value)| (effect.as_str(), parameter.as_str(), *value))
+                .collect();
+            let truth = with_hidden(&settings);
+            let value = &values[0].1;
             let mut rates = Rates {
                 effect: effect.clone(),
                 named: 0,

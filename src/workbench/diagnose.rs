@@ -43,7 +43,9 @@ pub fn fitted_parameters(effect: &dyn Effect) -> Vec<&'static str> {
         "compressibility" => &["coefficient"],
         "profile_drag_rise" => &["extra_d2"],
         "download" => &["fraction"],
-        "drivetrain_losses" => &["efficiency"],
+        // Both: with η alone the candidate could not return to the base model (the auxiliary
+        // power would stay), and the nested tests assume it can.
+        "drivetrain_losses" => &["efficiency", "auxiliary_power"],
         "tail_rotor" => &["kappa"],
         "vortex_ring_state" => &[],
         _ => return effect.parameters().iter().map(|p| p.name).collect(),
@@ -52,12 +54,12 @@ pub fn fitted_parameters(effect: &dyn Effect) -> Vec<&'static str> {
 }
 
 /// The value of a fitted parameter at which the effect does nothing, when there is one
-/// (κ = 1, a strength of 0, a lossless drivetrain). Used to scale hidden effects in tests.
-/// `drivetrain_losses` at η = 1 still draws the aircraft's auxiliary power (not fitted): it is
-/// neutral only when the aircraft file has none.
+/// (κ = 1, a strength of 0, a lossless drivetrain without auxiliary power). Used to scale hidden
+/// effects in tests.
 pub fn neutral_value(effect: &str, parameter: &str) -> Option<f64> {
     match (effect, parameter) {
         ("induced_power_factor", "kappa") | ("drivetrain_losses", "efficiency") => Some(1.0),
+        ("drivetrain_losses", "auxiliary_power") => Some(0.0),
         ("tip_loss", "strength")
         | ("ground_effect", "strength")
         | ("rotor_interference", "k")
