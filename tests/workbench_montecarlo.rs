@@ -172,17 +172,18 @@ fn recovery_at_twice_the_identification_limit_and_false_positive_rate() {
 }
 
 /// The literal requirement: named in ≥ 95 % of replicates at twice the plain detection
-/// limit. Not reached for κ and download. Measured (seeded, 50 replicates each; "covered": the
-/// fitted parameter's 95 % interval holds the truth, among the replicates that name it):
+/// limit. Not reached for κ, download and drivetrain_losses. Measured (seeded, 50 replicates each;
+/// "covered": the fitted parameter's 95 % interval holds the truth, among the replicates that
+/// name it):
 ///
 /// | hidden effect          | named | named or flagged twin | covered | other verdicts            |
 /// |------------------------|-------|-----------------------|---------|---------------------------|
 /// | induced_power_factor   | 30/50 | 48/50                 | 30/30   | download 18, drag rise 1, tip_loss 1 |
 /// | tip_loss               | 49/50 | 49/50                 | 48/49   | κ 1                       |
 /// | ground_effect          | 50/50 | 50/50                 | 45/50   |                           |
-/// | profile_drag_rise      | 49/50 | 49/50                 | 47/49   | download 1                |
+/// | profile_drag_rise      | 48/50 | 49/50                 | 46/48   | download 1, drivetrain 1  |
 /// | download               | 25/50 | 48/50                 | 24/25   | κ 23, drag rise 1, tip_loss 1 |
-/// | drivetrain_losses      | 50/50 | 50/50                 | 45/50   |                           |
+/// | drivetrain_losses      |  5/50 | 50/50                 | 5/5     | profile_drag_rise 45      |
 /// | tail_rotor (κ = 1.3)   | 50/50 | 50/50                 | 47/50   |                           |
 ///
 /// κ and download: their signatures, power and collective rows together, are 1.9° apart
@@ -200,13 +201,16 @@ fn recovery_at_twice_the_identification_limit_and_false_positive_rate() {
 /// and collective rows) instead of the power RMS alone, it also vetoed 2 replicates with Holm p
 /// 3·10⁻⁹ and 4·10⁻⁸, whose evidence is mostly in the collective (47/50 then).
 ///
-/// drivetrain_losses: only η is scaled; the aircraft's 45 kW auxiliary power comes with the
-/// switch-on whatever η is, so the hidden signal is 20 × its detection limit, not 2 ×: its 50/50
-/// says nothing about recovery near the limit.
+/// drivetrain_losses: η and the auxiliary power are both scaled from their neutral values (1, 0)
+/// — twice the detection limit is η = 0.998 with 2.9 kW. A small constant power with a small
+/// proportional part looks like the profile-drag rise (also nearly weight-independent on this
+/// design), which takes 45 of the 50 verdicts; the pair is flagged every time. Before both
+/// parameters were fitted and scaled, only η was, the 45 kW auxiliary power came with every
+/// switch-on, and the hidden signal was 20 × the limit (50/50 then, meaningless).
 ///
 /// At twice the identification limit every effect is named 50/50 (the test above).
 #[test]
-#[ignore = "not reached: κ 60 %, download 50 % (see above); about 50 s"]
+#[ignore = "not reached: κ 60 %, download 50 %, drivetrain_losses 10 % (see above); about 50 s"]
 fn strict_recovery_at_twice_the_detection_limit() {
     let rates = run(Limit::Detection);
     let low: Vec<String> = rates

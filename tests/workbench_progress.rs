@@ -12,7 +12,7 @@ const AIRCRAFT: &str = concat!(
 );
 const BARE: &str = "-induced_power_factor,-tip_loss,-ground_effect,-tail_rotor,-download,\
                     -drivetrain_losses,-vortex_ring_state";
-const BAR: &str = "diagnose [";
+const BAR: &str = "diagnose round ";
 
 /// Single-quoted for `sh -c`.
 fn quote(s: &str) -> String {
@@ -92,7 +92,7 @@ fn progress_bar_on_a_terminal_only() {
         .unwrap();
     let shown = String::from_utf8_lossy(&pty.stdout);
     assert!(pty.status.success(), "{shown}");
-    assert!(shown.contains("\rdiagnose [#"), "no progress bar: {shown}");
+    assert!(shown.contains("\rdiagnose round 1 [#"), "no progress bar: {shown}");
     assert!(
         shown.contains("7/7 candidates"),
         "bar not finished: {shown}"

@@ -72,17 +72,20 @@ pub fn run(args: &DiagnoseArgs, overrides: &Overrides) -> Result<(), CliError> {
         ..DiagnoseOptions::default()
     };
     let show_progress = std::io::stderr().is_terminal();
+    // One bar per round of diagnose → apply → diagnose.
+    let mut round = 1;
     let mut progress = |done: usize, total: usize| {
         if show_progress {
             let width = 30;
             let filled = (done * width).checked_div(total).unwrap_or(width);
             eprint!(
-                "\rdiagnose [{}{}] {done}/{total} candidates",
+                "\rdiagnose round {round} [{}{}] {done}/{total} candidates",
                 "#".repeat(filled),
                 " ".repeat(width - filled)
             );
             if done == total {
                 eprintln!();
+                round += 1;
             }
         }
     };
