@@ -92,7 +92,10 @@ fn progress_bar_on_a_terminal_only() {
         .unwrap();
     let shown = String::from_utf8_lossy(&pty.stdout);
     assert!(pty.status.success(), "{shown}");
-    assert!(shown.contains("\rdiagnose round 1 [#"), "no progress bar: {shown}");
+    assert!(
+        shown.contains("\rdiagnose round 1 [#"),
+        "no progress bar: {shown}"
+    );
     assert!(
         shown.contains("7/7 candidates"),
         "bar not finished: {shown}"

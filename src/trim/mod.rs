@@ -83,8 +83,10 @@ pub fn trim_at(
     let start = problem.pack(collective0, &states0, &[[0.0; 3]; MAX_ROTORS]);
     // Two stages: Newton on the coarse twin (cheap sweeps) lands close to the answer with a good
     // Jacobian; the full grid then converges from there in a few Broyden steps. Either stage
-    // failing falls back to the plain full-grid Newton, then to the bracketed search.
-    let staged = model.coarse_twin().and_then(|coarse| {
+    // failing falls back to the plain full-grid Newton, then to the bracketed search. An
+    // axisymmetric sweep already takes one azimuth: nothing to gain there.
+    let coarse = model.coarse_twin().filter(|_| !problem.axisymmetric);
+    let staged = coarse.and_then(|coarse| {
         let coarse_problem = TrimProblem::new(coarse, op);
         let first = newton::solve_joint(&coarse_problem, start.clone(), None).ok()?;
         newton::solve_joint(&problem, first.unknowns, first.jacobian).ok()
@@ -133,6 +135,8 @@ pub struct TrimProblem<'a> {
     pub flapping: Vec<usize>,
     /// Thrust unit [N] that scales the force residual to C_T size.
     pub force_scale: f64,
+    /// Hover with a symmetry-keeping coupling: the blade-element sweep needs one azimuth.
+    pub axisymmetric: bool,
 }
 
 impl<'a> TrimProblem<'a> {
@@ -157,6 +161,7 @@ impl<'a> TrimProblem<'a> {
             active,
             flapping,
             force_scale: op.thrust_unit(0),
+            axisymmetric,
         }
     }
 
