@@ -203,11 +203,15 @@ fn galerkin_to_pitt_peters_weighting(k: i32) -> f64 {
 
 #[test]
 fn three_state_gains_are_pitt_peters_with_galerkin_weighting() {
-    // The 3-state Peters–He set and Pitt–Peters share shapes (1, r cos ψ, r sin ψ) and pressure
-    // modes; they differ only in how the inflow is fitted: ν-weighted Galerkin (Peters–He) versus
-    // area/moment means (Pitt–Peters). So the diagonal gains must be Pitt–Peters' times 9/8 (mean)
-    // and 75/64 (first harmonic), at every skew angle, and the couplings must keep Pitt–Peters'
-    // structure: linear in X = tan(χ/2), equal and opposite in the +C_M convention.
+    // The 3-state Peters–He set and Pitt–Peters share shapes (1, r cos ψ, r sin ψ). Their diagonal
+    // gains differ in how the inflow is fitted: ν-weighted Galerkin (Peters–He) versus area/moment
+    // means (Pitt–Peters), so they must be Pitt–Peters' times 9/8 (mean) and 75/64 (first
+    // harmonic) at every skew angle. The skew coupling must keep Pitt–Peters' structure (linear in
+    // X = tan(χ/2), equal and opposite in the +C_M convention), but its size differs for another
+    // reason: with only the (0, 1) pressure mode a uniform load acts as an elliptic one, whose
+    // exact coupling is 3π/8·X against the uniform load's 15π/64·X (Pitt–Peters); the (0, 3) mode
+    // adds the missing −9π/64·X (tests/peters_he_skewed_wake.rs checks both against the exact
+    // actuator disc).
     let mean_factor = galerkin_to_pitt_peters_weighting(0);
     let harmonic_factor = galerkin_to_pitt_peters_weighting(1);
     assert!((mean_factor - 9.0 / 8.0).abs() < 1e-6, "{mean_factor}");
