@@ -57,8 +57,8 @@ fn conditions() -> String {
 }
 
 /// The eighth candidate: on hover data only seven catalog effects apply to the bare single-rotor
-/// model (rotor_interference, vortex_ring_state and compressibility cannot act), as in
-/// tests/workbench_timing.rs.
+/// model (rotor_interference, vortex_ring_state and compressibility cannot act). This bench
+/// replaces the former timed test: speed is measured here, not asserted.
 #[derive(Debug)]
 struct ConstantPower;
 
