@@ -114,3 +114,24 @@ fn flapping_single_rotor_in_forward_flight_trims_to_the_same_answer() {
         assert!(beta[0] > 0.0 && beta[1] < 0.0, "{beta:?}");
     }
 }
+
+#[test]
+fn staged_trims_across_speed_and_weight_converge_or_fail_with_a_typed_error() {
+    // Every speed of the single rotor with flapping (joint flap unknowns, coarse twin) converges
+    // to the same answer as the plain Newton; weights beyond the twin rotor's capability end in
+    // InsufficientThrust, not a panic or a silent wrong trim.
+    let model = t625_flapping();
+    for airspeed in [0.0, 5.0, 20.0, 40.0, 60.0] {
+        let mut condition = FlightCondition::hover_sea_level(5500.0);
+        condition.airspeed = airspeed;
+        check(&model, &condition);
+    }
+    let model = dragon50_cmtsvt(true);
+    match trim(&model, &FlightCondition::hover_sea_level(400.0)) {
+        Err(rotorfmu::trim::TrimError::InsufficientThrust {
+            required,
+            available,
+        }) => assert!(available < required, "{available} vs {required}"),
+        other => panic!("400 kg on the Dragon 50: {other:?}"),
+    }
+}
