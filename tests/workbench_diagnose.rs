@@ -158,12 +158,10 @@ fn dragon50_isolated_rotors_miss_an_induced_power_type_effect() {
     for i in &d.identifiability {
         println!("   identifiability {:?}: {}", i.effects, i.advice);
     }
+    // κ and the coupling fit equally well; the tie goes to the coupling, whose fitted k lies near
+    // its typical value where κ would have to be ≈ 1.4.
     let best = &d.ranking[0];
-    assert!(
-        ["rotor_interference", "induced_power_factor"].contains(&best.effect.as_str()),
-        "top candidate {}",
-        best.effect
-    );
+    assert_eq!(best.effect, "rotor_interference", "top candidate");
     assert!(best.significant);
     // κ and the Padthe coupling both scale the hover inflow: the pair must be flagged.
     assert!(

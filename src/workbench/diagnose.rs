@@ -957,7 +957,8 @@ pub fn diagnose_with(
     results.sort_by(|a, b| {
         b.significant
             .cmp(&a.significant)
-            .then(rss_key(a).total_cmp(&rss_key(b)))
+            .then(tied_fit_key(a).total_cmp(&tied_fit_key(b)))
+            .then(prior_distance(a).total_cmp(&prior_distance(b)))
     });
     let identifiability = identifiability(&prepared, &results, &span, &data, options);
     let verdict = results
@@ -1039,6 +1040,29 @@ pub fn diagnose_with(
 /// weighted RSS and penalises extra parameters); the power RMS when AICc is undefined.
 fn rss_key(r: &CandidateResult) -> f64 {
     r.aicc_after.unwrap_or(r.rms_after_pct)
+}
+
+/// [`rss_key`] rounded so that fits equal to 1e-6 in AICc (equivalent effects, e.g. κ and the
+/// Padthe coupling in hover) tie, and [`prior_distance`] orders them.
+fn tied_fit_key(r: &CandidateResult) -> f64 {
+    (rss_key(r) * 1e6).round()
+}
+
+/// How far a candidate's fitted parameters lie from the catalog's typical values, each in units
+/// of its allowed range: among equally good fits the more plausible explanation ranks first
+/// (a Padthe k = 0.97 near its 0.92 before κ = 1.40 far above its 1.15). Custom effects: 0.
+fn prior_distance(r: &CandidateResult) -> f64 {
+    let Some(effect) = crate::effects::find(&r.effect) else {
+        return 0.0;
+    };
+    r.parameters
+        .iter()
+        .filter_map(|p| {
+            let spec = effect.parameters().iter().find(|s| s.name == p.name)?;
+            let range = spec.max - spec.min;
+            (range.is_finite() && range > 0.0).then(|| (p.value - spec.default).abs() / range)
+        })
+        .sum()
 }
 
 /// The other candidate whose projected signature is closest in direction to candidate `index`'s.
