@@ -9,7 +9,8 @@ use crate::atmosphere::{AirState, STANDARD_GRAVITY};
 use crate::effects::{EffectError, EffectSet, EffectState};
 use crate::inflow::InflowChoice;
 use crate::model::{
-    AircraftLoads, Controls, FlightCondition, ModelError, OperatingPoint, Rotorcraft,
+    AircraftLoads, Controls, FlightCondition, MAX_ROTORS, MAX_STATES_PER_ROTOR, ModelError,
+    OperatingPoint, Rotorcraft,
 };
 use crate::rotor::RotorLoads;
 use crate::trim::{self, TrimError, TrimProblem, brent, newton};
@@ -139,6 +140,52 @@ pub struct Simulation {
     climb_rate: f64,
     collective_used: f64,
     outputs: SimulationOutputs,
+    /// State rates where the outputs were last evaluated (derived data, never serialized).
+    end_rates: Option<EndOfStepRates>,
+}
+
+/// Longest RK4 vector: every inflow state plus height and climb rate.
+const MAX_INTEGRATED: usize = MAX_ROTORS * MAX_STATES_PER_ROTOR + 2;
+
+/// The state rates at the end of a step, where the outputs are evaluated, with everything they
+/// depend on besides the model: the next step's first RK4 stage is the same evaluation when none
+/// of it changed in between (first-same-as-last), which saves one of five load evaluations.
+#[derive(Debug, Clone)]
+struct EndOfStepRates {
+    inputs: SimulationInputs,
+    collective: f64,
+    /// The integrated vector (states, then height and climb rate with heave) and its rates.
+    integrated: Vec<f64>,
+    rates: Vec<f64>,
+}
+
+impl EndOfStepRates {
+    /// Bit-for-bit the same arguments: reusing the rates gives the same bits as recomputing them.
+    fn matches(&self, inputs: &SimulationInputs, collective: f64, integrated: &[f64]) -> bool {
+        let same = |a: f64, b: f64| a.to_bits() == b.to_bits();
+        let (a, b) = (&self.inputs, inputs);
+        same(self.collective, collective)
+            && self.integrated.len() == integrated.len()
+            && self
+                .integrated
+                .iter()
+                .zip(integrated)
+                .all(|(x, y)| same(*x, *y))
+            && [
+                (a.collective, b.collective),
+                (a.weight, b.weight),
+                (a.pressure_altitude, b.pressure_altitude),
+                (a.outside_air_temperature, b.outside_air_temperature),
+                (a.rotor_speed, b.rotor_speed),
+                (a.height_above_ground, b.height_above_ground),
+                (a.climb_rate, b.climb_rate),
+                (a.airspeed, b.airspeed),
+                (a.cyclic_lateral, b.cyclic_lateral),
+                (a.cyclic_longitudinal, b.cyclic_longitudinal),
+            ]
+            .iter()
+            .all(|&(x, y)| same(x, y))
+    }
 }
 
 impl Simulation {
@@ -173,6 +220,7 @@ impl Simulation {
             climb_rate: 0.0,
             collective_used: inputs.collective,
             outputs: SimulationOutputs::default(),
+            end_rates: None,
         };
         sim.states = vec![0.0; sim.model.state_count()];
         Ok(sim)
@@ -238,6 +286,7 @@ impl Simulation {
         }
         self.model = model;
         self.options = options;
+        self.end_rates = None;
         Ok(())
     }
 
@@ -268,6 +317,7 @@ impl Simulation {
     fn rebuild_with(&mut self, effects: EffectSet) -> Result<(), SimulationError> {
         self.model = build_model(&self.aircraft, &effects, &self.options)?;
         self.effects = effects;
+        self.end_rates = None;
         Ok(())
     }
 
@@ -497,24 +547,32 @@ impl Simulation {
     fn rk4(&mut self, op: &mut OperatingPoint, h: f64) -> Result<(), SimulationError> {
         let n = self.states.len();
         let heave = self.options.heave_dynamics;
-        let mut y = self.states.clone();
+        let len = n + if heave { 2 } else { 0 };
+        // Fixed-size buffers: a step allocates nothing here.
+        let mut y = [0.0; MAX_INTEGRATED];
+        let y = &mut y[..len];
+        y[..n].copy_from_slice(&self.states);
         if heave {
-            y.push(self.height);
-            y.push(self.climb_rate);
+            y[n] = self.height;
+            y[n + 1] = self.climb_rate;
         }
-        let mut k = [
-            vec![0.0; y.len()],
-            vec![0.0; y.len()],
-            vec![0.0; y.len()],
-            vec![0.0; y.len()],
-        ];
-        let mut stage = y.clone();
+        let mut k = [[0.0; MAX_INTEGRATED]; 4];
+        let mut stage = [0.0; MAX_INTEGRATED];
+        let stage = &mut stage[..len];
+        stage.copy_from_slice(y);
         for s in 0..4 {
             if s > 0 {
                 let factor = if s == 3 { h } else { 0.5 * h };
-                for j in 0..y.len() {
+                for j in 0..len {
                     stage[j] = y[j] + factor * k[s - 1][j];
                 }
+            }
+            if s == 0
+                && let Some(end) = &self.end_rates
+                && end.matches(&self.inputs, self.collective_used, stage)
+            {
+                k[0][..len].copy_from_slice(&end.rates);
+                continue;
             }
             let (stage_states, stage_heave) = stage.split_at(n);
             let stage_op;
@@ -526,9 +584,10 @@ impl Simulation {
             } else {
                 &*op
             };
-            self.rates(op_ref, stage_states, &mut k[s])?;
+            let mut loads = [RotorLoads::default(); MAX_ROTORS];
+            self.rates(op_ref, stage_states, &mut k[s][..len], &mut loads);
         }
-        for j in 0..y.len() {
+        for j in 0..len {
             y[j] += h / 6.0 * (k[0][j] + 2.0 * k[1][j] + 2.0 * k[2][j] + k[3][j]);
         }
         if y.iter().any(|v| !v.is_finite()) {
@@ -547,27 +606,48 @@ impl Simulation {
         Ok(())
     }
 
+    /// State rates (and heave rates) at these states, with the rotor loads they come from.
     fn rates(
         &self,
         op: &OperatingPoint,
         states: &[f64],
         rates: &mut [f64],
-    ) -> Result<(), SimulationError> {
+        loads: &mut [RotorLoads; MAX_ROTORS],
+    ) {
         let n = states.len();
-        let mut loads = vec![RotorLoads::default(); self.model.rotor_count()];
+        let loads = &mut loads[..self.model.rotor_count()];
         self.model
-            .state_rates(op, &self.controls(), states, &mut loads, &mut rates[..n]);
+            .state_rates(op, &self.controls(), states, loads, &mut rates[..n]);
         if self.options.heave_dynamics {
             let mass = self.inputs.weight / STANDARD_GRAVITY;
             rates[n] = op.condition.climb_rate;
-            rates[n + 1] = (self.model.vertical_force(op, &loads) - op.required_lift) / mass;
+            rates[n + 1] = (self.model.vertical_force(op, loads) - op.required_lift) / mass;
         }
-        Ok(())
     }
 
+    /// Outputs at the current states; the state rates evaluated with them start the next step.
     fn update_outputs(&mut self, op: &OperatingPoint) {
-        let controls = self.controls();
-        let loads = self.model.aircraft_loads(op, &controls, &self.states);
+        let n = self.states.len();
+        let mut integrated = self.states.clone();
+        if self.options.heave_dynamics {
+            integrated.extend([self.height, self.climb_rate]);
+        }
+        let mut rates = vec![0.0; integrated.len()];
+        let mut coefficients = [RotorLoads::default(); MAX_ROTORS];
+        self.rates(op, &integrated[..n], &mut rates, &mut coefficients);
+        let flows = self.model.coupled_flows(op, &self.states);
+        let loads = self.model.dimensional(
+            op,
+            &self.states,
+            &flows,
+            &coefficients[..self.model.rotor_count()],
+        );
+        self.end_rates = Some(EndOfStepRates {
+            inputs: self.inputs,
+            collective: self.collective_used,
+            integrated,
+            rates,
+        });
         self.outputs = outputs_from(
             &self.model,
             op,
@@ -654,5 +734,75 @@ pub fn outputs_from(
                 hub_pitch_moment: r.hub_pitch_moment,
             })
             .collect(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::reference_data::{DRAGON50_TOML, T625_CLASS_TOML};
+
+    /// Run the same input history twice, once with the end-of-step rates reused and once with
+    /// them dropped before every step: the states and outputs must agree bit for bit.
+    fn reuse_changes_nothing(toml: &str, options: impl Fn(&mut SimulationOptions), mass: f64) {
+        let mut reusing = Simulation::from_toml_str(toml, None).unwrap();
+        let mut o = reusing.options().clone();
+        options(&mut o);
+        reusing.set_options(o).unwrap();
+        let mut inputs = *reusing.inputs();
+        inputs.weight = mass * STANDARD_GRAVITY;
+        reusing.set_inputs(inputs);
+        reusing.initialize().unwrap();
+        inputs.collective = reusing.outputs().collective_used;
+        reusing.set_inputs(inputs);
+        let mut fresh = reusing.clone();
+        let mut hits = 0;
+        for step in 0..60 {
+            // Inputs change now and then (collective ramp, a weight step); in between they hold.
+            if step % 10 == 5 {
+                inputs.collective += 0.002;
+            }
+            if step == 30 {
+                inputs.weight *= 1.05;
+            }
+            reusing.set_inputs(inputs);
+            fresh.set_inputs(inputs);
+            let mut integrated = reusing.states.clone();
+            if reusing.options.heave_dynamics {
+                integrated.extend([reusing.height, reusing.climb_rate]);
+            }
+            hits +=
+                usize::from(reusing.end_rates.as_ref().is_some_and(|e| {
+                    e.matches(&reusing.inputs, reusing.collective_used, &integrated)
+                }));
+            fresh.end_rates = None;
+            reusing.step(0.002).unwrap();
+            fresh.step(0.002).unwrap();
+            let (a, b) = (reusing.state_vector(), fresh.state_vector());
+            assert!(
+                a.iter().zip(&b).all(|(x, y)| x.to_bits() == y.to_bits()),
+                "step {step}: {a:?} vs {b:?}"
+            );
+            assert_eq!(
+                reusing.outputs().power.to_bits(),
+                fresh.outputs().power.to_bits()
+            );
+        }
+        // Reuse happens whenever nothing changed (collective trim moves the collective each step).
+        if !reusing.options.trim_collective {
+            assert!(hits >= 50, "reused {hits} of 60 steps");
+        }
+    }
+
+    #[test]
+    fn reusing_the_end_of_step_rates_changes_no_bit() {
+        reuse_changes_nothing(DRAGON50_TOML, |_| {}, 70.0);
+        reuse_changes_nothing(DRAGON50_TOML, |o| o.heave_dynamics = true, 70.0);
+        reuse_changes_nothing(DRAGON50_TOML, |o| o.trim_collective = true, 70.0);
+        reuse_changes_nothing(
+            T625_CLASS_TOML,
+            |o| o.inflow = "peters_he:3x3".into(),
+            5500.0,
+        );
     }
 }
