@@ -1,39 +1,47 @@
 //! A fast arctangent for the blade-element inner loop (std's atan2 dominated its cost).
 //!
-//! Range reduction to |t| ≤ tan(π/12) (Cephes-style: atan x = π/2 − atan(1/x), then
-//! atan x = π/6 + atan((√3x − 1)/(x + √3))), then the odd Taylor series to t¹⁵, whose truncation
-//! error t¹⁷/17 < 1.1e-11 at the interval edge.
+//! Branch-free (selects only) so the element loop can vectorise, and one division: the octant
+//! reduction t = min(|y|, |x|) / max(|y|, |x|) (atan x = π/2 − atan(1/x) beyond 1) and, above
+//! tan(π/12), atan t = π/6 + atan((√3t − 1)/(t + √3)) share one quotient. On the reduced interval
+//! |t| ≤ tan(π/12) an odd polynomial of degree 13, a near-minimax fit of the absolute error
+//! (Lawson's iteration; 1.1e-14 max), replaces the degree-15 Taylor series (1.1e-11 at the edge).
 
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_6};
 
 const SQRT_3: f64 = 1.732_050_807_568_877_2;
 const TAN_PI_12: f64 = 0.267_949_192_431_122_7;
 
+/// atan t ≈ t − t³ (C0 + C1 t² + … + C5 t¹⁰) on |t| ≤ tan(π/12).
+const C: [f64; 6] = [
+    0.333_333_333_219_657_4,
+    -0.199_999_974_956_215_88,
+    0.142_855_163_453_890_93,
+    -0.111_035_926_358_771_44,
+    0.089_415_531_802_670_03,
+    -0.061_739_267_574_061_48,
+];
+
 /// atan(y/x) for x > 0 (the only case the blade-element loop needs), |error| < 2e-11 rad.
+/// Other x give some finite value (or NaN for 0/0) that callers discard.
 #[inline]
 pub fn atan_ratio(y: f64, x: f64) -> f64 {
-    let ratio = y / x;
-    let sign = ratio.signum();
-    let mut t = ratio.abs();
-    let mut offset = 0.0;
-    let mut flip = false;
-    if t > 1.0 {
-        t = 1.0 / t;
-        flip = true;
-    }
-    if t > TAN_PI_12 {
-        t = (SQRT_3 * t - 1.0) / (t + SQRT_3);
-        offset = FRAC_PI_6;
-    }
+    let (ay, ax) = (y.abs(), x.abs());
+    let flip = ay > ax;
+    let (n, d) = if flip { (ax, ay) } else { (ay, ax) };
+    let shift = n > TAN_PI_12 * d;
+    // Select the quotient's operands, not two quotients: one division per call.
+    let (num, den) = if shift {
+        (SQRT_3 * n - d, n + SQRT_3 * d)
+    } else {
+        (n, d)
+    };
+    let t = num / den;
     let t2 = t * t;
-    let series = t
-        * (1.0
-            + t2 * (-1.0 / 3.0
-                + t2 * (1.0 / 5.0
-                    + t2 * (-1.0 / 7.0
-                        + t2 * (1.0 / 9.0 + t2 * (-1.0 / 11.0 + t2 * (1.0 / 13.0 - t2 / 15.0)))))));
-    let angle = offset + series;
-    sign * if flip { FRAC_PI_2 - angle } else { angle }
+    let poly =
+        t - t * t2 * (C[0] + t2 * (C[1] + t2 * (C[2] + t2 * (C[3] + t2 * (C[4] + t2 * C[5])))));
+    let angle = if shift { FRAC_PI_6 + poly } else { poly };
+    let angle = if flip { FRAC_PI_2 - angle } else { angle };
+    angle.copysign(y)
 }
 
 #[cfg(test)]
