@@ -42,7 +42,16 @@ impl SectionModel {
     /// Lift coefficient: linear, saturating at ±c_l,max (stall).
     #[inline]
     pub fn lift(&self, alpha: f64) -> f64 {
-        (self.lift_curve_slope * alpha).clamp(-self.cl_max, self.cl_max)
+        // `clamp` without its min ≤ max assertion (c_l,max > 0 is validated when the aircraft
+        // loads), whose panic branch would split the vectorised element block.
+        let cl = self.lift_curve_slope * alpha;
+        if cl < -self.cl_max {
+            -self.cl_max
+        } else if cl > self.cl_max {
+            self.cl_max
+        } else {
+            cl
+        }
     }
 
     /// Drag coefficient at angle of attack α and local velocity U (fraction of tip speed).
@@ -169,9 +178,91 @@ pub fn evaluate(
     }
 }
 
+/// Elements per block of the radial loop. The block body is branch-free, so LLVM packs it into
+/// SSE2 lanes; four (two registers) also hide the division and square-root latency.
+const LANES: usize = 4;
+const _: () = assert!(
+    LANES == 4,
+    "the lane sums in `sweep_with` are written out for 4"
+);
+
 /// The element sweep for one induced-inflow law `induced(k, r, i, sin ψ, cos ψ)`.
 #[inline(always)]
 fn sweep(
+    grid: &RotorGrid,
+    input: &BladeElementInput,
+    lift_out: Option<&mut [f64]>,
+    axisymmetric_field: bool,
+    induced: impl Fn(usize, f64, usize, f64, f64) -> f64,
+) -> RotorLoads {
+    // The drag-rise effects (powf, branches) get their own copy of the loop, off by default.
+    let section = &input.section;
+    if section.compressibility.is_none() && section.stall_drag.is_none() {
+        sweep_with::<false>(grid, input, lift_out, axisymmetric_field, induced)
+    } else {
+        sweep_with::<true>(grid, input, lift_out, axisymmetric_field, induced)
+    }
+}
+
+/// Per-azimuth terms of the element kinematics.
+struct AzimuthTerms {
+    cyclic: f64,
+    in_plane: f64,
+    beta_rate: f64,
+    normal_from_flap: f64,
+}
+
+/// Contributions of a block of elements: dC_T, dC_T r, dC_T λ_i, lift torque, lift torque λ_i,
+/// drag torque (the per-azimuth sums of `sweep_with`).
+type Contributions<const N: usize> = [[f64; N]; 6];
+
+/// `N` adjacent elements at one azimuth, without branches (reverse flow is a select).
+#[inline(always)]
+fn element_block<const N: usize, const DRAG_RISE: bool>(
+    input: &BladeElementInput,
+    azimuth: &AzimuthTerms,
+    r: &[f64; N],
+    twist: &[f64; N],
+    half_sigma_dr: &[f64; N],
+    lift_weight: &[f64; N],
+    lambda_i: &[f64; N],
+) -> Contributions<N> {
+    let section = &input.section;
+    let mut c = [[0.0; N]; 6];
+    for l in 0..N {
+        let r = r[l];
+        let theta = input.collective + twist[l] + azimuth.cyclic;
+        let u_t = r + azimuth.in_plane;
+        let u_p = lambda_i[l] + r * azimuth.beta_rate + azimuth.normal_from_flap;
+        let u = (u_t * u_t + u_p * u_p).sqrt();
+        // Evaluated in reverse flow too (finite or NaN there) and discarded by the selects.
+        let alpha = theta - super::fast_math::atan_ratio(u_p, u_t);
+        let cd = if DRAG_RISE {
+            section.drag(alpha, u)
+        } else {
+            section.polar.cd(alpha)
+        };
+        let cl = lift_weight[l] * section.lift(alpha);
+        // Reverse-flow region: no useful lift, profile drag only.
+        let forward = u_t > 1e-6;
+        let cl = if forward { cl } else { 0.0 };
+        let cd = if forward { cd } else { section.polar.d0 };
+        let half_sigma_u = half_sigma_dr[l] * u;
+        let dct = half_sigma_u * (cl * u_t - cd * u_p);
+        let lift_torque = half_sigma_u * cl * r;
+        c[0][l] = dct;
+        c[1][l] = dct * r;
+        c[2][l] = dct * lambda_i[l];
+        c[3][l] = lift_torque;
+        c[4][l] = lift_torque * lambda_i[l];
+        c[5][l] = half_sigma_u * cd * u_t * r;
+    }
+    c
+}
+
+/// `sweep` for one choice of drag model.
+#[inline(always)]
+fn sweep_with<const DRAG_RISE: bool>(
     grid: &RotorGrid,
     input: &BladeElementInput,
     mut lift_out: Option<&mut [f64]>,
@@ -188,15 +279,25 @@ fn sweep(
         && lift_out.is_none();
     let azimuths = if axisymmetric { 1 } else { grid.psi.len() };
     let radial = grid.r.len().min(MAX_RADIAL_STATIONS);
-    // Lift weight under the tip-loss cut-off (1 inboard, 0 outboard, a fraction where B falls
-    // inside an element), once for all azimuths.
-    let mut lift_weight = [1.0; MAX_RADIAL_STATIONS];
-    if input.lift_cutoff < 1.0 {
-        for ((weight, &r), &dr) in lift_weight.iter_mut().zip(&grid.r).zip(&grid.dr) {
-            *weight = ((input.lift_cutoff - (r - 0.5 * dr)) / dr).clamp(0.0, 1.0);
+    let (r, dr) = (&grid.r[..radial], &grid.dr[..radial]);
+    let (twist, half_sigma_dr) = (&grid.twist[..radial], &grid.half_sigma_dr[..radial]);
+    // Lift weight under the tip-loss cut-off: 1 inboard, 0 outboard, a fraction where B falls
+    // inside an element.
+    let lift_weight = |i: usize| {
+        if input.lift_cutoff < 1.0 {
+            ((input.lift_cutoff - (r[i] - 0.5 * dr[i])) / dr[i]).clamp(0.0, 1.0)
+        } else {
+            1.0
         }
-    }
-    let section = input.section;
+    };
+    // Stations are ascending equal annuli, so the weight is 1 in the blocks up to `full_lift`;
+    // only the blocks beyond need it per element.
+    let full_lift = (0..radial)
+        .rev()
+        .find(|&i| lift_weight(i) == 1.0)
+        .map_or(0, |i| i + 1);
+    let full_blocks = full_lift / LANES;
+    let blocks = radial.div_ceil(LANES);
     let mut loads = RotorLoads::default();
     let mut induced_thrust = 0.0;
     for k in 0..azimuths {
@@ -206,43 +307,77 @@ fn sweep(
         } else {
             (grid.sin_psi[k], grid.cos_psi[k])
         };
-        let cyclic = input.cyclic_cosine * cos_psi + input.cyclic_sine * sin_psi;
         let beta = flapping.coning + flapping.cosine * cos_psi + flapping.sine * sin_psi;
         let beta_rate = -flapping.cosine * sin_psi + flapping.sine * cos_psi;
-        let in_plane = input.advance_ratio * sin_psi;
-        // Flapping adds (r − e)β' and μβ cos ψ to the normal velocity.
-        let normal_from_flap = input.freestream_inflow + input.advance_ratio * beta * cos_psi
-            - flapping.hinge_offset * beta_rate;
-        // Per-azimuth sums; sin ψ, cos ψ, λ_f and the hinge offset are applied once afterwards.
-        let (mut ct, mut ct_r, mut ct_induced, mut cq_lift, mut cq_lift_induced, mut cq_drag) =
-            (0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
-        for i in 0..radial {
-            let r = grid.r[i];
-            let theta = input.collective + grid.twist[i] + cyclic;
-            let u_t = r + in_plane;
-            let lambda_i = induced(k, r, i, sin_psi, cos_psi);
-            let u_p = lambda_i + r * beta_rate + normal_from_flap;
-            let u = (u_t * u_t + u_p * u_p).sqrt();
-            let (cl, cd) = if u_t > 1e-6 {
-                let alpha = theta - super::fast_math::atan_ratio(u_p, u_t);
-                (lift_weight[i] * section.lift(alpha), section.drag(alpha, u))
-            } else {
-                // Reverse-flow region: no useful lift, profile drag only.
-                (0.0, section.polar.d0)
-            };
-            let half_sigma_u = grid.half_sigma_dr[i] * u;
-            let dct = half_sigma_u * (cl * u_t - cd * u_p);
-            let lift_torque = half_sigma_u * cl * r;
-            ct += dct;
-            ct_r += dct * r;
-            ct_induced += dct * lambda_i;
-            cq_lift += lift_torque;
-            cq_lift_induced += lift_torque * lambda_i;
-            cq_drag += half_sigma_u * cd * u_t * r;
-            if let Some(out) = lift_out.as_deref_mut() {
-                out[k * radial + i] = dct;
+        let azimuth = AzimuthTerms {
+            cyclic: input.cyclic_cosine * cos_psi + input.cyclic_sine * sin_psi,
+            in_plane: input.advance_ratio * sin_psi,
+            beta_rate,
+            // Flapping adds (r − e)β' and μβ cos ψ to the normal velocity.
+            normal_from_flap: input.freestream_inflow + input.advance_ratio * beta * cos_psi
+                - flapping.hinge_offset * beta_rate,
+        };
+        let mut out_row = lift_out
+            .as_deref_mut()
+            .map(|out| &mut out[k * radial..(k + 1) * radial]);
+        // Per-azimuth sums in LANES partial sums (f64 sums do not reorder themselves, and the
+        // vectorised block needs them); sin ψ, cos ψ, λ_f and the hinge offset come afterwards.
+        let mut sums = [[0.0; LANES]; 6];
+        for b in 0..full_blocks {
+            let i = b * LANES;
+            let r: &[f64; LANES] = r[i..i + LANES].try_into().unwrap();
+            let lambda_i = std::array::from_fn(|l| induced(k, r[l], i + l, sin_psi, cos_psi));
+            let c = element_block::<LANES, DRAG_RISE>(
+                input,
+                &azimuth,
+                r,
+                twist[i..i + LANES].try_into().unwrap(),
+                half_sigma_dr[i..i + LANES].try_into().unwrap(),
+                &[1.0; LANES],
+                &lambda_i,
+            );
+            for (sum, c) in sums.iter_mut().zip(&c) {
+                for (s, c) in sum.iter_mut().zip(c) {
+                    *s += c;
+                }
+            }
+            if let Some(row) = out_row.as_deref_mut() {
+                row[i..i + LANES].copy_from_slice(&c[0]);
             }
         }
+        // The rest, weighted; lanes past the last station repeat it with zero area, so they add
+        // exactly nothing.
+        for b in full_blocks..blocks {
+            let i = b * LANES;
+            let station = |l: usize| (i + l).min(radial - 1);
+            let r = std::array::from_fn(|l| r[station(l)]);
+            let c = element_block::<LANES, DRAG_RISE>(
+                input,
+                &azimuth,
+                &r,
+                &std::array::from_fn(|l| twist[station(l)]),
+                &std::array::from_fn(|l| {
+                    if i + l < radial {
+                        half_sigma_dr[i + l]
+                    } else {
+                        0.0
+                    }
+                }),
+                &std::array::from_fn(|l| lift_weight(station(l))),
+                &std::array::from_fn(|l| induced(k, r[l], station(l), sin_psi, cos_psi)),
+            );
+            for (sum, c) in sums.iter_mut().zip(&c) {
+                for (s, c) in sum.iter_mut().zip(c) {
+                    *s += c;
+                }
+            }
+            if let Some(row) = out_row.as_deref_mut() {
+                let n = (radial - i).min(LANES);
+                row[i..i + n].copy_from_slice(&c[0][..n]);
+            }
+        }
+        let [ct, ct_r, ct_induced, cq_lift, cq_lift_induced, cq_drag] =
+            sums.map(|s| (s[0] + s[1]) + (s[2] + s[3]));
         let m_flap = ct_r - flapping.hinge_offset * ct;
         loads.thrust += ct;
         loads.power_induced += cq_lift_induced;
