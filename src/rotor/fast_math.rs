@@ -29,12 +29,11 @@ pub fn atan_ratio(y: f64, x: f64) -> f64 {
     let flip = ay > ax;
     let (n, d) = if flip { (ax, ay) } else { (ay, ax) };
     let shift = n > TAN_PI_12 * d;
-    // Select the quotient's operands, not two quotients: one division per call.
-    let (num, den) = if shift {
-        (SQRT_3 * n - d, n + SQRT_3 * d)
-    } else {
-        (n, d)
-    };
+    // One quotient for both branches: (p n − q d)/(q n + p d) with (p, q) = (√3, 1) shifted and
+    // (1, 0) not (exactly n/d then). Selecting the operands instead lets LLVM turn the select into
+    // two divisions and two polynomials once vectorised.
+    let (p, q) = if shift { (SQRT_3, 1.0) } else { (1.0, 0.0) };
+    let (num, den) = (p * n - q * d, q * n + p * d);
     let t = num / den;
     let t2 = t * t;
     let poly =
