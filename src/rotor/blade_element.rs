@@ -179,12 +179,8 @@ pub fn evaluate(
 }
 
 /// Elements per block of the radial loop. The block body is branch-free, so LLVM packs it into
-/// SSE2 lanes; four (two registers) also hide the division and square-root latency.
-const LANES: usize = 4;
-const _: () = assert!(
-    LANES == 4,
-    "the lane sums in `sweep_with` are written out for 4"
-);
+/// one SSE2 register per quantity; four lanes (two registers each) spill and run slower.
+const LANES: usize = 2;
 
 /// The element sweep for one induced-inflow law `induced(k, r, i, sin ψ, cos ψ)`.
 #[inline(always)]
@@ -377,7 +373,7 @@ fn sweep_with<const DRAG_RISE: bool>(
             }
         }
         let [ct, ct_r, ct_induced, cq_lift, cq_lift_induced, cq_drag] =
-            sums.map(|s| (s[0] + s[1]) + (s[2] + s[3]));
+            sums.map(|s| s.iter().sum::<f64>());
         let m_flap = ct_r - flapping.hinge_offset * ct;
         loads.thrust += ct;
         loads.power_induced += cq_lift_induced;
