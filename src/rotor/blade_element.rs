@@ -131,7 +131,7 @@ pub struct RotorLoads {
     pub flapping: [f64; 3],
 }
 
-/// Most radial stations a grid may have (stack buffers in the kernel).
+/// Most radial stations a grid may have (the sweep evaluates no more than this).
 pub const MAX_RADIAL_STATIONS: usize = 256;
 
 /// Blade-element loads. `lift_out`, when given, receives dC_T per element (index `k * radial + i`)
