@@ -117,14 +117,16 @@ pub struct OperatingPoint {
     pub condition: FlightCondition,
     /// Rotor speed ratio Ω/Ω_nominal (all rotors share the drivetrain).
     pub speed_ratio: f64,
-    flows: Vec<DiscFlow>,
-    sections: Vec<SectionModel>,
+    // Per rotor, fixed-size (entries past the rotor count unused): the simulation builds an
+    // operating point every step, and this way it allocates nothing.
+    flows: [DiscFlow; MAX_ROTORS],
+    sections: [SectionModel; MAX_ROTORS],
     /// ρA(ΩR)² per rotor [N], the thrust unit.
-    thrust_unit: Vec<f64>,
+    thrust_unit: [f64; MAX_ROTORS],
     /// ρA(ΩR)³ per rotor [W], the power unit.
-    power_unit: Vec<f64>,
+    power_unit: [f64; MAX_ROTORS],
     /// Ω per rotor [rad/s].
-    omega: Vec<f64>,
+    omega: [f64; MAX_ROTORS],
     /// Vertical force the rotors must produce [N].
     pub required_lift: f64,
 }
@@ -423,17 +425,25 @@ impl Rotorcraft {
         let n = self.rotors.len();
         let required_lift =
             crate::effects::download::required_rotor_lift(c.weight, self.physics.download_fraction);
+        let section = |r: &RotorData| SectionModel {
+            lift_curve_slope: r.lift_curve_slope,
+            cl_max: r.cl_max,
+            polar: r.polar,
+            tip_mach: r.nominal_speed * speed_ratio * r.radius / c.air.speed_of_sound,
+            compressibility: self.physics.compressibility,
+            stall_drag: self.physics.stall_drag,
+        };
         let mut op = OperatingPoint {
             condition: *c,
             speed_ratio,
-            flows: Vec::with_capacity(n),
-            sections: Vec::with_capacity(n),
-            thrust_unit: Vec::with_capacity(n),
-            power_unit: Vec::with_capacity(n),
-            omega: Vec::with_capacity(n),
+            flows: [DiscFlow::hover(); MAX_ROTORS],
+            sections: std::array::from_fn(|i| section(&self.rotors[i.min(n - 1)])),
+            thrust_unit: [0.0; MAX_ROTORS],
+            power_unit: [0.0; MAX_ROTORS],
+            omega: [0.0; MAX_ROTORS],
             required_lift,
         };
-        for r in &self.rotors {
+        for (i, r) in self.rotors.iter().enumerate() {
             let omega = r.nominal_speed * speed_ratio;
             let tip_speed = omega * r.radius;
             let rho = c.air.density;
@@ -451,25 +461,17 @@ impl Rotorcraft {
                 }
                 _ => 1.0,
             };
-            op.flows.push(DiscFlow {
+            op.flows[i] = DiscFlow {
                 advance_ratio: c.airspeed / tip_speed,
                 freestream_inflow: c.climb_rate * r.vertical_share / tip_speed,
                 interference: [0.0; 3],
                 induced_multiplier: self.physics.induced_power_factor * ground,
                 vortex_ring_state: self.physics.vortex_ring_state,
                 lift_cutoff: 1.0,
-            });
-            op.sections.push(SectionModel {
-                lift_curve_slope: r.lift_curve_slope,
-                cl_max: r.cl_max,
-                polar: r.polar,
-                tip_mach: tip_speed / c.air.speed_of_sound,
-                compressibility: self.physics.compressibility,
-                stall_drag: self.physics.stall_drag,
-            });
-            op.thrust_unit.push(thrust_unit);
-            op.power_unit.push(thrust_unit * tip_speed);
-            op.omega.push(omega);
+            };
+            op.thrust_unit[i] = thrust_unit;
+            op.power_unit[i] = thrust_unit * tip_speed;
+            op.omega[i] = omega;
         }
         Ok(op)
     }
@@ -482,7 +484,7 @@ impl Rotorcraft {
             items: [DiscFlow::hover(); MAX_ROTORS],
             len: n,
         };
-        flows.items[..n].copy_from_slice(&op.flows);
+        flows.items[..n].copy_from_slice(&op.flows[..n]);
         if let Some(strength) = self.physics.tip_loss
             && per > 0
         {

@@ -9,8 +9,7 @@ use crate::atmosphere::{AirState, STANDARD_GRAVITY};
 use crate::effects::{EffectError, EffectSet, EffectState};
 use crate::inflow::InflowChoice;
 use crate::model::{
-    AircraftLoads, Controls, FlightCondition, MAX_ROTORS, MAX_STATES_PER_ROTOR, ModelError,
-    OperatingPoint, Rotorcraft,
+    AircraftLoads, Controls, FlightCondition, MAX_ROTORS, ModelError, OperatingPoint, Rotorcraft,
 };
 use crate::rotor::RotorLoads;
 use crate::trim::{self, TrimError, TrimProblem, brent, newton};
@@ -142,10 +141,9 @@ pub struct Simulation {
     outputs: SimulationOutputs,
     /// State rates where the outputs were last evaluated (derived data, never serialized).
     end_rates: Option<EndOfStepRates>,
+    /// RK4 work space, kept between steps (derived data).
+    rk4_buffers: Vec<f64>,
 }
-
-/// Longest RK4 vector: every inflow state plus height and climb rate.
-const MAX_INTEGRATED: usize = MAX_ROTORS * MAX_STATES_PER_ROTOR + 2;
 
 /// The state rates at the end of a step, where the outputs are evaluated, with everything they
 /// depend on besides the model: the next step's first RK4 stage is the same evaluation when none
@@ -221,6 +219,7 @@ impl Simulation {
             collective_used: inputs.collective,
             outputs: SimulationOutputs::default(),
             end_rates: None,
+            rk4_buffers: Vec::new(),
         };
         sim.states = vec![0.0; sim.model.state_count()];
         Ok(sim)
@@ -548,17 +547,21 @@ impl Simulation {
         let n = self.states.len();
         let heave = self.options.heave_dynamics;
         let len = n + if heave { 2 } else { 0 };
-        // Fixed-size buffers: a step allocates nothing here.
-        let mut y = [0.0; MAX_INTEGRATED];
-        let y = &mut y[..len];
+        // Buffers kept from the last step (taken out so `self` stays borrowable): a step
+        // allocates and clears nothing here.
+        let mut buffers = std::mem::take(&mut self.rk4_buffers);
+        buffers.resize(6 * len, 0.0);
+        let (y, rest) = buffers.split_at_mut(len);
+        let (stage, rest) = rest.split_at_mut(len);
+        let (k0, rest) = rest.split_at_mut(len);
+        let (k1, rest) = rest.split_at_mut(len);
+        let (k2, k3) = rest.split_at_mut(len);
+        let k = [k0, k1, k2, k3];
         y[..n].copy_from_slice(&self.states);
         if heave {
             y[n] = self.height;
             y[n + 1] = self.climb_rate;
         }
-        let mut k = [[0.0; MAX_INTEGRATED]; 4];
-        let mut stage = [0.0; MAX_INTEGRATED];
-        let stage = &mut stage[..len];
         stage.copy_from_slice(y);
         for s in 0..4 {
             if s > 0 {
@@ -571,7 +574,7 @@ impl Simulation {
                 && let Some(end) = &self.end_rates
                 && end.matches(&self.inputs, self.collective_used, stage)
             {
-                k[0][..len].copy_from_slice(&end.rates);
+                k[0].copy_from_slice(&end.rates);
                 continue;
             }
             let (stage_states, stage_heave) = stage.split_at(n);
@@ -585,7 +588,7 @@ impl Simulation {
                 &*op
             };
             let mut loads = [RotorLoads::default(); MAX_ROTORS];
-            self.rates(op_ref, stage_states, &mut k[s][..len], &mut loads);
+            self.rates(op_ref, stage_states, k[s], &mut loads);
         }
         for j in 0..len {
             y[j] += h / 6.0 * (k[0][j] + 2.0 * k[1][j] + 2.0 * k[2][j] + k[3][j]);
@@ -594,13 +597,11 @@ impl Simulation {
             return Err(SimulationError::InflowNotConverged);
         }
         self.states.copy_from_slice(&y[..n]);
-        if heave {
-            self.height = y[n].max(0.0);
-            self.climb_rate = if y[n] <= 0.0 {
-                y[n + 1].max(0.0)
-            } else {
-                y[n + 1]
-            };
+        let (height, climb) = (y.get(n).copied(), y.get(n + 1).copied());
+        self.rk4_buffers = buffers;
+        if let (true, Some(height), Some(climb)) = (heave, height, climb) {
+            self.height = height.max(0.0);
+            self.climb_rate = if height <= 0.0 { climb.max(0.0) } else { climb };
             *op = self.operating_point()?;
         }
         Ok(())
@@ -628,13 +629,22 @@ impl Simulation {
     /// Outputs at the current states; the state rates evaluated with them start the next step.
     fn update_outputs(&mut self, op: &OperatingPoint) {
         let n = self.states.len();
-        let mut integrated = self.states.clone();
+        // Refill the previous record's buffers: no allocation per step.
+        let mut end = self.end_rates.take().unwrap_or(EndOfStepRates {
+            inputs: self.inputs,
+            collective: self.collective_used,
+            integrated: Vec::new(),
+            rates: Vec::new(),
+        });
+        end.integrated.clear();
+        end.integrated.extend_from_slice(&self.states);
         if self.options.heave_dynamics {
-            integrated.extend([self.height, self.climb_rate]);
+            end.integrated.extend([self.height, self.climb_rate]);
         }
-        let mut rates = vec![0.0; integrated.len()];
+        end.rates.clear();
+        end.rates.resize(end.integrated.len(), 0.0);
         let mut coefficients = [RotorLoads::default(); MAX_ROTORS];
-        self.rates(op, &integrated[..n], &mut rates, &mut coefficients);
+        self.rates(op, &end.integrated[..n], &mut end.rates, &mut coefficients);
         let flows = self.model.coupled_flows(op, &self.states);
         let loads = self.model.dimensional(
             op,
@@ -642,12 +652,9 @@ impl Simulation {
             &flows,
             &coefficients[..self.model.rotor_count()],
         );
-        self.end_rates = Some(EndOfStepRates {
-            inputs: self.inputs,
-            collective: self.collective_used,
-            integrated,
-            rates,
-        });
+        end.inputs = self.inputs;
+        end.collective = self.collective_used;
+        self.end_rates = Some(end);
         self.outputs = outputs_from(
             &self.model,
             op,
