@@ -13,7 +13,9 @@ use crate::inflow::{DiscFlow, InflowChoice, InflowModel};
 use crate::interference::cmtsvt::{CmtsvtInterference, RotationSense, RotorPlacement};
 use crate::interference::{Cmtsvt, Interference, Padthe};
 use crate::rotor::flapping::{self, FlapProperties};
-use crate::rotor::{BladeElementInput, RotorGrid, RotorLoads, SectionModel, blade_element};
+use crate::rotor::{
+    BladeElementInput, InducedField, RotorGrid, RotorLoads, SectionModel, blade_element,
+};
 use std::f64::consts::PI;
 use std::sync::{Arc, Mutex, OnceLock};
 use thiserror::Error;
@@ -109,6 +111,9 @@ struct RotorData {
     root_cutout: f64,
     /// Blade flapping (None: rigid hub, moments are the aerodynamic thrust moments).
     flap: Option<FlapProperties>,
+    /// An earlier rotor with the same grid and flap properties: given the same blade-element
+    /// input it has the same loads (in its own rotating frame), so one sweep serves both.
+    twin: Option<usize>,
 }
 
 /// Nondimensional flow of each rotor at one flight condition (interference filled in per state).
@@ -294,8 +299,14 @@ impl Rotorcraft {
                 } else {
                     FlapProperties::from_spec(spec)
                 },
+                twin: None,
             })
             .collect();
+        let mut rotors = rotors;
+        for i in 1..rotors.len() {
+            rotors[i].twin = (0..i)
+                .find(|&j| rotors[j].grid == rotors[i].grid && rotors[j].flap == rotors[i].flap);
+        }
         // Peters–He tabulates its shape functions on the blade-element grid (rotors share it).
         if let (Some(set), Some(first)) = (inflow_choice.peters_he_set(), rotors.first()) {
             inflow = Box::new(crate::inflow::peters_he_model::PetersHeInflow::new(
@@ -552,6 +563,8 @@ impl Rotorcraft {
     ) {
         let per = self.inflow.state_count();
         let mut scratch: Vec<f64> = Vec::new();
+        // Inputs already swept with a harmonic or BEMT field (owned: no borrow of `scratch`).
+        let mut swept: [Option<BladeElementInput<'static>>; MAX_ROTORS] = [None; MAX_ROTORS];
         for (i, r) in self.rotors.iter().enumerate() {
             // Tabulated fields (Peters–He) write one value per element.
             let tabulated = self.inflow.wants_element_loads();
@@ -572,6 +585,18 @@ impl Rotorcraft {
                 flapping: None,
                 section: op.sections[i],
             };
+            let owned = owned_input(&input);
+            // A twin rotor with the same input, speed and held flap angles: same loads, bit for
+            // bit (symmetric twin rotors in hover), so its sweep is reused.
+            if let (Some(j), Some(key), None) = (r.twin, owned, elements.as_ref())
+                && swept[j] == Some(key)
+                && op.omega[j] == op.omega[i]
+                && flapping.is_none_or(|held| held[j] == held[i])
+            {
+                out[i] = out[j];
+                continue;
+            }
+            swept[i] = owned;
             let lift_out = elements.as_deref_mut().map(|e| {
                 e[i].resize(r.grid.element_count(), 0.0);
                 e[i].as_mut_slice()
@@ -909,6 +934,34 @@ impl Rotorcraft {
     }
 }
 
+/// The input without borrowed data, when its field has none (harmonic or BEMT fields).
+fn owned_input(input: &BladeElementInput) -> Option<BladeElementInput<'static>> {
+    let induced = match input.induced {
+        InducedField::Harmonic { mean, sine, cosine } => {
+            InducedField::Harmonic { mean, sine, cosine }
+        }
+        InducedField::Bemt {
+            tip_loss_strength,
+            multiplier,
+        } => InducedField::Bemt {
+            tip_loss_strength,
+            multiplier,
+        },
+        InducedField::Tabulated(_) => return None,
+    };
+    Some(BladeElementInput {
+        collective: input.collective,
+        cyclic_cosine: input.cyclic_cosine,
+        cyclic_sine: input.cyclic_sine,
+        advance_ratio: input.advance_ratio,
+        freestream_inflow: input.freestream_inflow,
+        induced,
+        lift_cutoff: input.lift_cutoff,
+        flapping: input.flapping,
+        section: input.section,
+    })
+}
+
 /// CMTSVT G tables for the aircraft's rotor placement, built once per geometry and shared: building
 /// them takes tens of milliseconds, and workbench fits rebuild models many times.
 fn cmtsvt_tables(aircraft: &Aircraft) -> Result<Arc<CmtsvtInterference>, ModelError> {
@@ -955,4 +1008,67 @@ fn cmtsvt_tables(aircraft: &Aircraft) -> Result<Arc<CmtsvtInterference>, ModelEr
     );
     cache.push((key, tables.clone()));
     Ok(tables)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::reference_data::DRAGON50_TOML;
+
+    /// Rates and loads with the twin rotor's sweep reused, and with every sweep computed.
+    fn both_ways(
+        model: &Rotorcraft,
+        condition: &FlightCondition,
+        states: &[f64],
+        controls: &Controls,
+    ) -> [(Vec<f64>, Vec<RotorLoads>); 2] {
+        let mut unshared = Rotorcraft::with_effects(
+            model.aircraft().clone(),
+            model.effects().clone(),
+            model.inflow_choice(),
+        )
+        .unwrap();
+        for r in &mut unshared.rotors {
+            r.twin = None;
+        }
+        [model, &unshared].map(|m| {
+            let op = m.operating_point(condition).unwrap();
+            let mut loads = vec![RotorLoads::default(); m.rotor_count()];
+            let mut rates = vec![0.0; m.state_count()];
+            m.state_rates(&op, controls, states, &mut loads, &mut rates);
+            (rates, loads)
+        })
+    }
+
+    #[test]
+    fn twin_rotors_share_a_sweep_only_when_it_changes_nothing() {
+        let aircraft = Aircraft::from_toml_str(DRAGON50_TOML).unwrap();
+        for flapping in [false, true] {
+            let mut aircraft = aircraft.clone();
+            aircraft.model.flapping = Some(flapping);
+            let model = Rotorcraft::new(aircraft).unwrap();
+            assert_eq!(model.rotors[1].twin, Some(0), "mirror pair, same blades");
+            let hover = FlightCondition::hover_sea_level(70.0);
+            let mut forward = hover;
+            forward.airspeed = 12.0;
+            let controls = Controls {
+                collective: 0.12,
+                ..Default::default()
+            };
+            let symmetric = [0.05, 0.0, 0.0, 0.05, 0.0, 0.0];
+            let lateral = [0.05, 0.004, 0.0, 0.05, -0.004, 0.0];
+            for (condition, states) in [(hover, symmetric), (hover, lateral), (forward, symmetric)]
+            {
+                let [(rates, loads), (rates_all, loads_all)] =
+                    both_ways(&model, &condition, &states, &controls);
+                assert_eq!(loads, loads_all, "{flapping} {condition:?} {states:?}");
+                assert!(
+                    rates
+                        .iter()
+                        .zip(&rates_all)
+                        .all(|(a, b)| a.to_bits() == b.to_bits())
+                );
+            }
+        }
+    }
 }

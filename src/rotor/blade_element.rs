@@ -10,7 +10,7 @@ use super::RotorGrid;
 use crate::aircraft::DragPolar;
 
 /// Where the induced inflow λ_i(r, ψ) seen by the blade elements comes from.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub enum InducedField<'a> {
     /// λ_i = λ0 + r(λs sin ψ + λc cos ψ) (seed 2, eq 2).
     Harmonic { mean: f64, sine: f64, cosine: f64 },
@@ -25,7 +25,7 @@ pub enum InducedField<'a> {
 }
 
 /// Section aerodynamics: linear lift to c_l,max, polar drag plus the optional drag-rise effects.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SectionModel {
     pub lift_curve_slope: f64,
     pub cl_max: f64,
@@ -86,7 +86,7 @@ pub struct Flapping {
 }
 
 /// Everything the kernel needs besides the grid.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct BladeElementInput<'a> {
     /// Collective pitch at 0.75 R [rad].
     pub collective: f64,

@@ -11,7 +11,7 @@ use std::f64::consts::PI;
 pub use blade_element::{BladeElementInput, InducedField, RotorLoads, SectionModel};
 
 /// Radial and azimuthal stations of one rotor, with the blade properties at each radial station.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct RotorGrid {
     /// Station radius r/R (midpoints of equal annuli between the root cut-out and the tip).
     pub r: Vec<f64>,
