@@ -268,7 +268,7 @@ impl Rotorcraft {
                 inflow.state_count()
             )));
         }
-        let rotors: Vec<RotorData> = aircraft
+        let mut rotors: Vec<RotorData> = aircraft
             .rotors
             .iter()
             .map(|spec| RotorData {
@@ -302,7 +302,6 @@ impl Rotorcraft {
                 twin: None,
             })
             .collect();
-        let mut rotors = rotors;
         for i in 1..rotors.len() {
             rotors[i].twin = (0..i)
                 .find(|&j| rotors[j].grid == rotors[i].grid && rotors[j].flap == rotors[i].flap);

@@ -160,29 +160,45 @@ struct EndOfStepRates {
 impl EndOfStepRates {
     /// Bit-for-bit the same arguments: reusing the rates gives the same bits as recomputing them.
     fn matches(&self, inputs: &SimulationInputs, collective: f64, integrated: &[f64]) -> bool {
-        let same = |a: f64, b: f64| a.to_bits() == b.to_bits();
-        let (a, b) = (&self.inputs, inputs);
-        same(self.collective, collective)
+        self.inputs.bits() == inputs.bits()
+            && self.collective.to_bits() == collective.to_bits()
             && self.integrated.len() == integrated.len()
             && self
                 .integrated
                 .iter()
                 .zip(integrated)
-                .all(|(x, y)| same(*x, *y))
-            && [
-                (a.collective, b.collective),
-                (a.weight, b.weight),
-                (a.pressure_altitude, b.pressure_altitude),
-                (a.outside_air_temperature, b.outside_air_temperature),
-                (a.rotor_speed, b.rotor_speed),
-                (a.height_above_ground, b.height_above_ground),
-                (a.climb_rate, b.climb_rate),
-                (a.airspeed, b.airspeed),
-                (a.cyclic_lateral, b.cyclic_lateral),
-                (a.cyclic_longitudinal, b.cyclic_longitudinal),
-            ]
-            .iter()
-            .all(|&(x, y)| same(x, y))
+                .all(|(x, y)| x.to_bits() == y.to_bits())
+    }
+}
+
+impl SimulationInputs {
+    /// Every input's bit pattern (the pattern lists every field: a new input cannot be forgotten).
+    fn bits(&self) -> [u64; 10] {
+        let Self {
+            collective,
+            weight,
+            pressure_altitude,
+            outside_air_temperature,
+            rotor_speed,
+            height_above_ground,
+            climb_rate,
+            airspeed,
+            cyclic_lateral,
+            cyclic_longitudinal,
+        } = *self;
+        [
+            collective,
+            weight,
+            pressure_altitude,
+            outside_air_temperature,
+            rotor_speed,
+            height_above_ground,
+            climb_rate,
+            airspeed,
+            cyclic_lateral,
+            cyclic_longitudinal,
+        ]
+        .map(f64::to_bits)
     }
 }
 
@@ -546,7 +562,7 @@ impl Simulation {
     fn rk4(&mut self, op: &mut OperatingPoint, h: f64) -> Result<(), SimulationError> {
         let n = self.states.len();
         let heave = self.options.heave_dynamics;
-        let len = n + if heave { 2 } else { 0 };
+        let len = self.integrated_len();
         // Buffers kept from the last step (taken out so `self` stays borrowable): a step
         // allocates and clears nothing here.
         let mut buffers = std::mem::take(&mut self.rk4_buffers);
@@ -557,11 +573,7 @@ impl Simulation {
         let (k1, rest) = rest.split_at_mut(len);
         let (k2, k3) = rest.split_at_mut(len);
         let k = [k0, k1, k2, k3];
-        y[..n].copy_from_slice(&self.states);
-        if heave {
-            y[n] = self.height;
-            y[n + 1] = self.climb_rate;
-        }
+        self.integrated_into(y);
         stage.copy_from_slice(y);
         for s in 0..4 {
             if s > 0 {
@@ -607,6 +619,21 @@ impl Simulation {
         Ok(())
     }
 
+    /// Length of the integrated vector: the inflow states, then height and climb rate with heave.
+    fn integrated_len(&self) -> usize {
+        self.states.len() + if self.options.heave_dynamics { 2 } else { 0 }
+    }
+
+    /// Write the integrated vector into `y` (of [`Self::integrated_len`]).
+    fn integrated_into(&self, y: &mut [f64]) {
+        let n = self.states.len();
+        y[..n].copy_from_slice(&self.states);
+        if self.options.heave_dynamics {
+            y[n] = self.height;
+            y[n + 1] = self.climb_rate;
+        }
+    }
+
     /// State rates (and heave rates) at these states, with the rotor loads they come from.
     fn rates(
         &self,
@@ -636,13 +663,10 @@ impl Simulation {
             integrated: Vec::new(),
             rates: Vec::new(),
         });
-        end.integrated.clear();
-        end.integrated.extend_from_slice(&self.states);
-        if self.options.heave_dynamics {
-            end.integrated.extend([self.height, self.climb_rate]);
-        }
-        end.rates.clear();
-        end.rates.resize(end.integrated.len(), 0.0);
+        let len = self.integrated_len();
+        end.integrated.resize(len, 0.0);
+        self.integrated_into(&mut end.integrated);
+        end.rates.resize(len, 0.0);
         let mut coefficients = [RotorLoads::default(); MAX_ROTORS];
         self.rates(op, &end.integrated[..n], &mut end.rates, &mut coefficients);
         let flows = self.model.coupled_flows(op, &self.states);
@@ -774,10 +798,8 @@ mod tests {
             }
             reusing.set_inputs(inputs);
             fresh.set_inputs(inputs);
-            let mut integrated = reusing.states.clone();
-            if reusing.options.heave_dynamics {
-                integrated.extend([reusing.height, reusing.climb_rate]);
-            }
+            let mut integrated = vec![0.0; reusing.integrated_len()];
+            reusing.integrated_into(&mut integrated);
             hits +=
                 usize::from(reusing.end_rates.as_ref().is_some_and(|e| {
                     e.matches(&reusing.inputs, reusing.collective_used, &integrated)

@@ -256,6 +256,16 @@ fn element_block<const N: usize, const DRAG_RISE: bool>(
     c
 }
 
+/// Add a block's contributions into the per-lane partial sums.
+#[inline(always)]
+fn add_lanes<const N: usize>(sums: &mut Contributions<N>, block: &Contributions<N>) {
+    for (sum, c) in sums.iter_mut().zip(block) {
+        for (s, c) in sum.iter_mut().zip(c) {
+            *s += c;
+        }
+    }
+}
+
 /// `sweep` for one choice of drag model.
 #[inline(always)]
 fn sweep_with<const DRAG_RISE: bool>(
@@ -332,11 +342,7 @@ fn sweep_with<const DRAG_RISE: bool>(
                 &[1.0; LANES],
                 &lambda_i,
             );
-            for (sum, c) in sums.iter_mut().zip(&c) {
-                for (s, c) in sum.iter_mut().zip(c) {
-                    *s += c;
-                }
-            }
+            add_lanes(&mut sums, &c);
             if let Some(row) = out_row.as_deref_mut() {
                 row[i..i + LANES].copy_from_slice(&c[0]);
             }
@@ -362,11 +368,7 @@ fn sweep_with<const DRAG_RISE: bool>(
                 &std::array::from_fn(|l| lift_weight(station(l))),
                 &std::array::from_fn(|l| induced(k, r[l], station(l), sin_psi, cos_psi)),
             );
-            for (sum, c) in sums.iter_mut().zip(&c) {
-                for (s, c) in sum.iter_mut().zip(c) {
-                    *s += c;
-                }
-            }
+            add_lanes(&mut sums, &c);
             if let Some(row) = out_row.as_deref_mut() {
                 let n = (radial - i).min(LANES);
                 row[i..i + n].copy_from_slice(&c[0][..n]);

@@ -85,7 +85,11 @@ pub fn trim_at(
     // Jacobian; the full grid then converges from there in a few Broyden steps. Either stage
     // failing falls back to the plain full-grid Newton, then to the bracketed search. An
     // axisymmetric sweep already takes one azimuth: nothing to gain there.
-    let coarse = model.coarse_twin().filter(|_| !problem.axisymmetric);
+    let coarse = if problem.axisymmetric {
+        None
+    } else {
+        model.coarse_twin()
+    };
     let staged = coarse.and_then(|coarse| {
         let coarse_problem = TrimProblem::new(coarse, op);
         let first = newton::solve_joint(&coarse_problem, start.clone(), None).ok()?;
