@@ -3,8 +3,8 @@
 //! parameters) are that aircraft's; the binary reads `resources/aircraft.toml` at instantiation,
 //! so one library serves any aircraft and the GUID ties the two together.
 //!
-//! Value references: inputs 1–10, options 100–107, effects 1000 + 20·effect + parameter,
-//! outputs 300–320, per-rotor outputs 400 + 10·rotor + quantity.
+//! Value references: inputs 1–10, options 100–108, effects 1000 + 20·effect + parameter,
+//! outputs 300–325, per-rotor outputs 400 + 10·rotor + quantity.
 
 use std::path::{Path, PathBuf};
 
@@ -42,7 +42,7 @@ const INPUTS: [InputField; 10] = [
         "collective",
         "rad",
         Some("deg"),
-        "Collective pitch at 0.75 R (ignored when trim_collective)",
+        "Collective pitch at 0.75 R (ignored when trim_collective or trim_level_flight)",
         |i| i.collective,
         |i, v| i.collective = v,
     ),
@@ -98,7 +98,7 @@ const INPUTS: [InputField; 10] = [
         "airspeed",
         "m/s",
         None,
-        "True airspeed",
+        "True airspeed (horizontal; trim_level_flight trims the aircraft at it)",
         |i| i.airspeed,
         |i, v| i.airspeed = v,
     ),
@@ -106,7 +106,7 @@ const INPUTS: [InputField; 10] = [
         "cyclic_lateral",
         "rad",
         Some("deg"),
-        "Lateral cyclic pitch",
+        "Lateral cyclic pitch (ignored when trim_level_flight)",
         |i| i.cyclic_lateral,
         |i, v| i.cyclic_lateral = v,
     ),
@@ -114,7 +114,7 @@ const INPUTS: [InputField; 10] = [
         "cyclic_longitudinal",
         "rad",
         Some("deg"),
-        "Longitudinal cyclic pitch",
+        "Longitudinal cyclic pitch (ignored when trim_level_flight)",
         |i| i.cyclic_longitudinal,
         |i, v| i.cyclic_longitudinal = v,
     ),
@@ -128,7 +128,7 @@ type OutputField = (
     fn(&SimulationOutputs) -> f64,
 );
 
-const OUTPUTS: [OutputField; 21] = [
+const OUTPUTS: [OutputField; 26] = [
     (
         "power",
         Some("W"),
@@ -220,7 +220,7 @@ const OUTPUTS: [OutputField; 21] = [
         "collective_used",
         Some("rad"),
         Some("deg"),
-        "Collective applied (the trimmed one when trim_collective)",
+        "Collective applied (the trimmed one when trim_collective or trim_level_flight)",
         |o| o.collective_used,
     ),
     (
@@ -268,6 +268,41 @@ const OUTPUTS: [OutputField; 21] = [
         "Height used (integrated when heave_dynamics)",
         |o| o.height_above_ground,
     ),
+    (
+        "cyclic_lateral_used",
+        Some("rad"),
+        Some("deg"),
+        "Lateral cyclic applied (the trimmed one when trim_level_flight)",
+        |o| o.cyclic_lateral_used,
+    ),
+    (
+        "cyclic_longitudinal_used",
+        Some("rad"),
+        Some("deg"),
+        "Longitudinal cyclic applied (the trimmed one when trim_level_flight)",
+        |o| o.cyclic_longitudinal_used,
+    ),
+    (
+        "pitch_attitude",
+        Some("rad"),
+        Some("deg"),
+        "Trimmed fuselage pitch attitude, nose up (trim_level_flight; 0 otherwise)",
+        |o| o.pitch_attitude,
+    ),
+    (
+        "roll_attitude",
+        Some("rad"),
+        Some("deg"),
+        "Trimmed roll attitude, right side down (trim_level_flight; 0 otherwise)",
+        |o| o.roll_attitude,
+    ),
+    (
+        "power_parasite",
+        Some("W"),
+        Some("kW"),
+        "Parasite power D·V of the fuselage drag, part of power (trim_level_flight; 0 otherwise)",
+        |o| o.power_parasite,
+    ),
 ];
 
 type RotorField = (
@@ -307,6 +342,7 @@ pub mod vr {
     pub const PETERS_HE_MAX_POWER: u32 = 106;
     /// `inflow_model` again, as an Integer (libcosim ignores enumerations).
     pub const INFLOW_MODEL_CODE: u32 = 107;
+    pub const TRIM_LEVEL_FLIGHT: u32 = 108;
     pub const FIRST_EFFECT: u32 = 1000;
     /// Per effect: +0 is the on/off switch, +1… its parameters.
     pub const EFFECT_STRIDE: u32 = 20;
@@ -415,6 +451,12 @@ fn model_info(simulation: &Simulation) -> Result<ModelInfo, String> {
             .parameter()
             .start_bool(options.trim_collective)
             .describe("Solve the collective every step so thrust carries the weight; the collective input is then ignored"),
+    );
+    variables.push(
+        Variable::boolean("trim_level_flight", vr::TRIM_LEVEL_FLIGHT)
+            .parameter()
+            .start_bool(options.trim_level_flight)
+            .describe("Trim level (or climbing) flight at the airspeed and climb_rate inputs: collective, cyclic and fuselage pitch balance weight and fuselage drag (outputs collective_used, cyclic_*_used, pitch_attitude); the collective and cyclic inputs are ignored; re-trimmed from the last trim whenever an input changes, a trim that fails is a Discard; not with heave_dynamics"),
     );
     variables.push(
         Variable::boolean("heave_dynamics", vr::HEAVE_DYNAMICS)
@@ -782,6 +824,7 @@ impl Fmi2Model for RotorFmu {
     fn get_boolean(&mut self, value_reference: u32) -> Result<bool, String> {
         match value_reference {
             vr::TRIM_COLLECTIVE => Ok(self.options.trim_collective),
+            vr::TRIM_LEVEL_FLIGHT => Ok(self.options.trim_level_flight),
             vr::HEAVE_DYNAMICS => Ok(self.options.heave_dynamics),
             _ => match self.effect_slot(value_reference) {
                 Some((effect, None)) => Ok(self.effects[effect].enabled),
@@ -796,6 +839,7 @@ impl Fmi2Model for RotorFmu {
         self.initial_solution_stale = true;
         match value_reference {
             vr::TRIM_COLLECTIVE => self.options.trim_collective = value,
+            vr::TRIM_LEVEL_FLIGHT => self.options.trim_level_flight = value,
             vr::HEAVE_DYNAMICS => self.options.heave_dynamics = value,
             _ => match self.effect_slot(value_reference) {
                 Some((effect, None)) => {
@@ -853,6 +897,7 @@ impl Fmi2Model for RotorFmu {
             .flat_map(RotorOutputs::to_array)
             .collect();
         writer.f64s(&rotors);
+        writer.f64s(&snapshot.level_trim);
         writer.finish()
     }
 
@@ -882,6 +927,7 @@ impl Fmi2Model for RotorFmu {
             .try_into()
             .map_err(|_| "the state holds a different number of outputs")?;
         let rotor_values = reader.f64s()?;
+        let level_trim = reader.f64s()?;
         reader.finish()?;
         if rotor_values.len() % RotorOutputs::COUNT != 0 {
             return Err("the state's rotor outputs are incomplete".into());
@@ -910,6 +956,7 @@ impl Fmi2Model for RotorFmu {
                 inputs,
                 state,
                 outputs: SimulationOutputs::from_scalars(scalars, rotors),
+                level_trim,
             })
             .map_err(|e| e.to_string())?;
         self.inputs = inputs;
@@ -926,6 +973,7 @@ fn write_options(writer: &mut StateWriter, options: &SimulationOptions) {
     writer
         .bytes(options.inflow.as_bytes())
         .bool(options.trim_collective)
+        .bool(options.trim_level_flight)
         .bool(options.heave_dynamics)
         .u64(options.radial_stations as u64)
         .u64(options.azimuth_stations as u64);
@@ -937,6 +985,7 @@ fn read_options(reader: &mut StateReader) -> Result<SimulationOptions, String> {
     Ok(SimulationOptions {
         inflow,
         trim_collective: reader.bool()?,
+        trim_level_flight: reader.bool()?,
         heave_dynamics: reader.bool()?,
         radial_stations: usize::try_from(reader.u64()?).unwrap_or(usize::MAX),
         azimuth_stations: usize::try_from(reader.u64()?).unwrap_or(usize::MAX),
@@ -1416,6 +1465,138 @@ mod tests {
         let cl_max = text.replacen("cl_max = 1.2", "cl_max = 1.3", 1);
         assert_ne!(guid(&cl_max), original);
         assert_eq!(guid(&format!("# a comment\n{text}")), original);
+    }
+
+    /// The level-flight trim at the inputs, as `rotorfmu trim --airspeed` makes it (cold).
+    fn trimmed(model: &RotorFmu) -> crate::trim::level_flight::LevelFlightTrim {
+        let i = model.simulation().inputs();
+        let condition = crate::model::FlightCondition {
+            air: crate::atmosphere::AirState::isa(
+                i.pressure_altitude,
+                Some(i.outside_air_temperature),
+            )
+            .unwrap(),
+            weight: i.weight,
+            rotor_speed: Some(i.rotor_speed),
+            wheel_height: Some(i.height_above_ground),
+            climb_rate: i.climb_rate,
+            airspeed: i.airspeed,
+        };
+        crate::trim::level_flight::trim_level_flight(model.simulation().model(), &condition)
+            .unwrap()
+    }
+
+    fn level_flight_fmu(airspeed: f64) -> RotorFmu {
+        let mut model = RotorFmu::from_aircraft_toml(&t625()).unwrap();
+        model.set_boolean(vr::TRIM_LEVEL_FLIGHT, true).unwrap();
+        model
+            .set_real(vr::FIRST_INPUT + 1, 5500.0 * 9.80665)
+            .unwrap();
+        model.set_real(vr::FIRST_INPUT + 7, airspeed).unwrap();
+        model.exit_initialization_mode().unwrap();
+        model
+    }
+
+    fn output(model: &mut RotorFmu, name: &str) -> f64 {
+        let index = OUTPUTS.iter().position(|o| o.0 == name).unwrap();
+        model.get_real(vr::FIRST_OUTPUT + index as u32).unwrap()
+    }
+
+    /// Trimmed level flight: the FMU's power, controls and attitude are the level-flight trim's
+    /// (T625 class, 5 500 kg, 60 m/s), the step at unchanged inputs changes no output bit, and a
+    /// changed input re-trims from the last trim to the cold trim's answer.
+    #[test]
+    fn level_flight_trim_mode_reports_the_trim() {
+        let mut model = level_flight_fmu(60.0);
+        let trim = trimmed(&model);
+        let relative = |a: f64, b: f64| (a - b).abs() / b.abs().max(1e-3);
+        for (name, expected) in [
+            ("power", trim.power()),
+            ("power_parasite", trim.power.parasite),
+            ("collective_used", trim.controls.collective),
+            ("cyclic_lateral_used", trim.controls.cyclic_lateral),
+            (
+                "cyclic_longitudinal_used",
+                trim.controls.cyclic_longitudinal,
+            ),
+            ("pitch_attitude", trim.pitch),
+            ("thrust", trim.thrust()),
+        ] {
+            let got = output(&mut model, name);
+            assert!(
+                relative(got, expected) < 1e-6,
+                "{name}: FMU {got}, trim {expected}"
+            );
+        }
+        assert!(output(&mut model, "vertical_acceleration").abs() < 1e-6);
+        let before = output_bits(&mut model);
+        model.do_step(0.0, 0.01).unwrap();
+        assert_eq!(output_bits(&mut model), before);
+        // The ignored inputs do not re-trim.
+        model.set_real(vr::FIRST_INPUT, 0.3).unwrap();
+        model.set_real(vr::FIRST_INPUT + 8, 0.05).unwrap();
+        model.do_step(0.01, 0.01).unwrap();
+        assert_eq!(output_bits(&mut model), before);
+        model.set_real(vr::FIRST_INPUT + 7, 55.0).unwrap();
+        model.do_step(0.02, 0.01).unwrap();
+        let at_55 = trimmed(&model).power();
+        let power = output(&mut model, "power");
+        assert!(relative(power, at_55) < 1e-6, "{power} vs {at_55}");
+        assert!(relative(power, trim.power()) > 1e-3);
+    }
+
+    /// A trim that fails is a Discard with the reason and changes nothing; a state saved in
+    /// level-flight trim continues bit for bit in a fresh instance (the warm start included).
+    #[test]
+    fn a_failed_level_trim_discards_and_the_trim_state_restores() {
+        let mut model = level_flight_fmu(60.0);
+        let good = (output_bits(&mut model), model.save_state());
+        model
+            .set_real(vr::FIRST_INPUT + 1, 11000.0 * 9.80665)
+            .unwrap();
+        model.set_real(vr::FIRST_INPUT + 7, 80.0).unwrap();
+        match model.do_step(0.0, 0.01) {
+            Err(ModelFailure::Discard(reason)) => assert!(reason.contains("m/s"), "{reason}"),
+            other => panic!("expected a Discard, got {other:?}"),
+        }
+        assert_eq!(output_bits(&mut model), good.0);
+        model.restore_state(&good.1).unwrap();
+        model.set_real(vr::FIRST_INPUT + 7, 62.0).unwrap();
+        let saved = model.save_state();
+        let mut fresh = RotorFmu::from_aircraft_toml(&t625()).unwrap();
+        fresh.restore_state(&saved).unwrap();
+        model.do_step(0.01, 0.01).unwrap();
+        fresh.do_step(0.01, 0.01).unwrap();
+        assert_eq!(output_bits(&mut model), output_bits(&mut fresh));
+        assert_ne!(output_bits(&mut model), good.0);
+    }
+
+    /// In hover the level-flight trim is the collective trim.
+    #[test]
+    fn level_flight_trim_in_hover_is_the_collective_trim() {
+        let mut level = level_flight_fmu(0.0);
+        let mut collective = RotorFmu::from_aircraft_toml(&t625()).unwrap();
+        collective.set_boolean(vr::TRIM_COLLECTIVE, true).unwrap();
+        collective
+            .set_real(vr::FIRST_INPUT + 1, 5500.0 * 9.80665)
+            .unwrap();
+        collective.exit_initialization_mode().unwrap();
+        for name in ["power", "collective_used", "thrust", "lambda0"] {
+            let (a, b) = (output(&mut level, name), output(&mut collective, name));
+            assert!((a - b).abs() <= 1e-6 * b.abs(), "{name}: {a} vs {b}");
+        }
+        assert_eq!(output(&mut level, "pitch_attitude"), 0.0);
+    }
+
+    #[test]
+    fn level_flight_trim_with_heave_dynamics_is_refused() {
+        let mut model = RotorFmu::from_aircraft_toml(&t625()).unwrap();
+        model.set_boolean(vr::TRIM_LEVEL_FLIGHT, true).unwrap();
+        model.set_boolean(vr::HEAVE_DYNAMICS, true).unwrap();
+        match model.exit_initialization_mode() {
+            Err(ModelFailure::Error(reason)) => assert!(reason.contains("heave"), "{reason}"),
+            other => panic!("expected an error, got {other:?}"),
+        }
     }
 
     /// A work budget bounds every call: an initialization that needs more fails with a reason

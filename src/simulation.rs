@@ -21,6 +21,7 @@ use crate::model::{
     AircraftLoads, Controls, FlightCondition, MAX_ROTORS, ModelError, OperatingPoint, Rotorcraft,
 };
 use crate::rotor::{RotorLoads, work};
+use crate::trim::level_flight::{self, LevelFlightError, LevelFlightProblem, LevelFlightTrim};
 use crate::trim::{self, TrimError, TrimProblem, brent, newton};
 use thiserror::Error;
 
@@ -81,6 +82,11 @@ pub struct SimulationOptions {
     pub inflow: String,
     /// Solve the collective each step so the rotors carry the weight (collective input ignored).
     pub trim_collective: bool,
+    /// Trim level (or climbing) flight at the input airspeed and climb rate: collective, cyclic
+    /// and fuselage pitch balance the aircraft ([`trim::level_flight`]); the collective and
+    /// cyclic inputs are ignored. Re-trimmed, warm-started, whenever an input changes; the inflow
+    /// states are the trim's steady ones. Excludes `heave_dynamics`.
+    pub trim_level_flight: bool,
     /// Integrate height and climb rate from thrust − weight instead of taking them as inputs.
     pub heave_dynamics: bool,
     pub radial_stations: usize,
@@ -125,6 +131,15 @@ pub struct SimulationOutputs {
     pub hub_pitch_moment: f64,
     /// Collective actually applied \[rad\].
     pub collective_used: f64,
+    /// Cyclic actually applied \[rad\] (the trimmed one in level-flight trim).
+    pub cyclic_lateral_used: f64,
+    pub cyclic_longitudinal_used: f64,
+    /// Fuselage pitch attitude \[rad\], nose up, and roll attitude \[rad\], right side down
+    /// (level-flight trim; 0 otherwise).
+    pub pitch_attitude: f64,
+    pub roll_attitude: f64,
+    /// Parasite power D·V of the fuselage drag \[W\] (level-flight trim; 0 otherwise).
+    pub power_parasite: f64,
     /// Rotor 1 C_T and C_P.
     pub thrust_coefficient: f64,
     pub power_coefficient: f64,
@@ -193,7 +208,7 @@ impl RotorOutputs {
 
 impl SimulationOutputs {
     /// Number of scalar (whole-aircraft) outputs.
-    pub const SCALARS: usize = 21;
+    pub const SCALARS: usize = 26;
 
     /// The scalar outputs in field order (the rotors apart).
     pub fn scalars(&self) -> [f64; Self::SCALARS] {
@@ -212,6 +227,11 @@ impl SimulationOutputs {
             hub_roll_moment,
             hub_pitch_moment,
             collective_used,
+            cyclic_lateral_used,
+            cyclic_longitudinal_used,
+            pitch_attitude,
+            roll_attitude,
+            power_parasite,
             thrust_coefficient,
             power_coefficient,
             figure_of_merit,
@@ -236,6 +256,11 @@ impl SimulationOutputs {
             hub_roll_moment,
             hub_pitch_moment,
             collective_used,
+            cyclic_lateral_used,
+            cyclic_longitudinal_used,
+            pitch_attitude,
+            roll_attitude,
+            power_parasite,
             thrust_coefficient,
             power_coefficient,
             figure_of_merit,
@@ -263,6 +288,11 @@ impl SimulationOutputs {
             hub_roll_moment,
             hub_pitch_moment,
             collective_used,
+            cyclic_lateral_used,
+            cyclic_longitudinal_used,
+            pitch_attitude,
+            roll_attitude,
+            power_parasite,
             thrust_coefficient,
             power_coefficient,
             figure_of_merit,
@@ -286,6 +316,11 @@ impl SimulationOutputs {
             hub_roll_moment,
             hub_pitch_moment,
             collective_used,
+            cyclic_lateral_used,
+            cyclic_longitudinal_used,
+            pitch_attitude,
+            roll_attitude,
+            power_parasite,
             thrust_coefficient,
             power_coefficient,
             figure_of_merit,
@@ -305,6 +340,8 @@ pub enum SimulationError {
     Model(#[from] ModelError),
     #[error(transparent)]
     Trim(#[from] TrimError),
+    #[error(transparent)]
+    LevelFlight(#[from] LevelFlightError),
     #[error("invalid input: {0}")]
     Input(String),
     #[error("the inflow did not reach a steady state at these inputs")]
@@ -351,6 +388,35 @@ pub struct Simulation {
     rollback: Vec<f64>,
     /// Work units the last initialization or step used.
     last_call_work: u64,
+    /// Level-flight trim mode: the inputs of the last trim and its solution (the warm start of
+    /// the next). Serialized ([`SimulationSnapshot::level_trim`]).
+    level: Option<LevelTrimMemory>,
+}
+
+/// The last level-flight trim: the inputs it was made at and its unknowns
+/// ([`LevelFlightTrim::unknowns`]).
+#[derive(Debug, Clone, PartialEq)]
+struct LevelTrimMemory {
+    inputs: SimulationInputs,
+    unknowns: Vec<f64>,
+}
+
+impl LevelTrimMemory {
+    /// The inputs' bits that the trim depends on: every input but the collective and the cyclic,
+    /// which the trim solves for itself.
+    fn key(inputs: &SimulationInputs) -> [u64; SimulationInputs::COUNT] {
+        let mut bits = inputs.bits();
+        for ignored in [0, 8, 9] {
+            bits[ignored] = 0;
+        }
+        bits
+    }
+
+    fn to_vector(&self) -> Vec<f64> {
+        let mut v = self.inputs.to_array().to_vec();
+        v.extend_from_slice(&self.unknowns);
+        v
+    }
 }
 
 /// The state rates at the end of a step, where the outputs are evaluated, with everything they
@@ -454,6 +520,9 @@ pub struct SimulationSnapshot {
     pub inputs: SimulationInputs,
     pub state: Vec<f64>,
     pub outputs: SimulationOutputs,
+    /// Level-flight trim mode: the inputs of the last trim, then its unknowns (empty when not
+    /// trimmed yet or in another mode).
+    pub level_trim: Vec<f64>,
 }
 
 impl Simulation {
@@ -500,6 +569,7 @@ impl Simulation {
             work_budget: None,
             rollback: Vec::new(),
             last_call_work: 0,
+            level: None,
         };
         sim.states = vec![0.0; sim.model.state_count()];
         Ok(sim)
@@ -510,6 +580,7 @@ impl Simulation {
         SimulationOptions {
             inflow: aircraft.model.inflow.clone(),
             trim_collective: false,
+            trim_level_flight: false,
             heave_dynamics: false,
             radial_stations: aircraft.model.radial_stations,
             azimuth_stations: aircraft.model.azimuth_stations,
@@ -594,6 +665,7 @@ impl Simulation {
         self.model = model;
         self.options = options;
         self.end_rates = None;
+        self.level = None;
         Ok(())
     }
 
@@ -625,12 +697,17 @@ impl Simulation {
         self.model = build_model(&self.aircraft, &effects, &self.options)?;
         self.effects = effects;
         self.end_rates = None;
+        // A changed model is trimmed afresh (the memory's inputs would say nothing changed).
+        self.level = None;
         Ok(())
     }
 
     /// Steady inflow at the current inputs (trims the collective when `trim_collective`). On
     /// failure nothing changes.
     pub fn initialize(&mut self) -> Result<(), SimulationError> {
+        if self.options.trim_level_flight {
+            return self.guarded("initialization", |sim| sim.level_flight_call(None));
+        }
         self.guarded("initialization", |sim| {
             let op = sim.initial_solution()?;
             sim.finish(&op)
@@ -643,6 +720,9 @@ impl Simulation {
             return Err(SimulationError::Input(format!(
                 "step size must be positive and finite, got {dt}"
             )));
+        }
+        if self.options.trim_level_flight {
+            return self.guarded("step", |sim| sim.level_flight_call(Some(dt)));
         }
         self.guarded("step", |sim| {
             let op = sim.advance(dt)?;
@@ -664,6 +744,10 @@ impl Simulation {
             self.collective_used,
         ]);
         self.rollback.extend_from_slice(&self.states);
+        let level_before = self.level.clone();
+        // The level-flight trim commits its outputs last, but a budget found exhausted after
+        // it returned must not leave them either.
+        let outputs_before = self.options.trim_level_flight.then(|| self.outputs.clone());
         let armed = self.work_budget.unwrap_or(u64::MAX - 1);
         let budget = work::Budget::arm(Some(armed));
         let mut result = body(self);
@@ -689,8 +773,88 @@ impl Simulation {
             self.states.copy_from_slice(&saved[STATE_HEADER..]);
             self.rollback = saved;
             self.end_rates = None;
+            self.level = level_before;
+            if let Some(outputs) = outputs_before {
+                self.outputs = outputs;
+            }
         }
         result
+    }
+
+    /// Level-flight trim mode, one initialization (`dt` None: a cold trim) or step: re-trims,
+    /// warm-started from the last trim, when an input the trim depends on changed since it, and
+    /// takes the trim's controls, steady inflow states and loads as the outputs. A trim that
+    /// does not converge, or whose answer leaves the envelope, is an error and changes nothing.
+    fn level_flight_call(&mut self, dt: Option<f64>) -> Result<(), SimulationError> {
+        self.limits.check(&self.inputs)?;
+        let key = LevelTrimMemory::key(&self.inputs);
+        let unchanged =
+            (self.level.as_ref()).is_some_and(|m| LevelTrimMemory::key(&m.inputs) == key);
+        if let (Some(dt), true) = (dt, unchanged) {
+            // The trim is steady: nothing evolves while its inputs hold.
+            self.time += dt;
+            return Ok(());
+        }
+        let (height, climb) = (self.inputs.height_above_ground, self.inputs.climb_rate);
+        let condition = self.flight_condition(height, climb)?;
+        let warm = dt.and(self.level.as_ref()).map(|m| m.unknowns.as_slice());
+        let trim = match level_flight::trim_level_flight_near(&self.model, &condition, warm) {
+            Ok(trim) => trim,
+            // A jump too large for Newton from the last trim: the cold start with continuation.
+            Err(_) if warm.is_some() => level_flight::trim_level_flight(&self.model, &condition)?,
+            Err(e) => return Err(e.into()),
+        };
+        let op = self.model.operating_point(&condition)?;
+        let op = LevelFlightProblem::new(&self.model, &op).tilted(trim.pitch);
+        let outputs = self.level_flight_outputs(&op, &trim);
+        let envelope = Envelope::at(&self.model, &op, self.inputs.weight);
+        let n = self.states.len();
+        envelope
+            .check_states(&trim.states[..n], self.model.states_per_rotor())
+            .and_then(|()| envelope.check_outputs(&outputs))
+            .map_err(|reason| SimulationError::OutsideEnvelope(with_cause(reason)))?;
+        self.time = dt.map_or(0.0, |dt| self.time + dt);
+        self.height = height;
+        self.climb_rate = climb;
+        self.collective_used = trim.controls.collective;
+        self.states.copy_from_slice(&trim.states[..n]);
+        self.states
+            .iter_mut()
+            .for_each(|x| *x = zero_if_negligible(*x));
+        self.outputs = outputs;
+        self.end_rates = None;
+        self.level = Some(LevelTrimMemory {
+            inputs: self.inputs,
+            unknowns: trim.unknowns().as_slice().to_vec(),
+        });
+        Ok(())
+    }
+
+    /// The outputs of a level-flight trim: its loads, controls, attitude and parasite power, the
+    /// vertical acceleration its force balance leaves.
+    fn level_flight_outputs(
+        &self,
+        op: &OperatingPoint,
+        trim: &LevelFlightTrim,
+    ) -> SimulationOutputs {
+        let weight = self.inputs.weight;
+        let mut outputs = outputs_from(
+            &self.model,
+            op,
+            &trim.loads,
+            trim.controls.collective,
+            weight,
+        );
+        outputs.cyclic_lateral_used = trim.controls.cyclic_lateral;
+        outputs.cyclic_longitudinal_used = trim.controls.cyclic_longitudinal;
+        outputs.pitch_attitude = trim.pitch;
+        outputs.roll_attitude = trim.roll;
+        outputs.power_parasite = trim.power.parasite;
+        let gamma = trim.climb_rate.atan2(trim.airspeed);
+        outputs.vertical_acceleration =
+            (trim.loads.vertical_force - trim.fuselage_drag * gamma.sin() - trim.required_lift)
+                / (weight / STANDARD_GRAVITY);
+        outputs
     }
 
     /// Solve the initial state (the part of [`Self::initialize`] before the outputs).
@@ -799,6 +963,11 @@ impl Simulation {
     /// outputs recomputed there ([`Self::restore`] keeps the reported outputs instead). On
     /// failure nothing changes.
     pub fn set_state_vector(&mut self, v: &[f64]) -> Result<(), SimulationError> {
+        if self.options.trim_level_flight {
+            return Err(SimulationError::Input(
+                "in level-flight trim the states are the trim's: restore a snapshot instead".into(),
+            ));
+        }
         let previous = self.snapshot();
         let mut next = previous.clone();
         next.state = v.to_vec();
@@ -822,6 +991,10 @@ impl Simulation {
             inputs: self.inputs,
             state: self.state_vector(),
             outputs: self.outputs.clone(),
+            level_trim: self
+                .level
+                .as_ref()
+                .map_or_else(Vec::new, LevelTrimMemory::to_vector),
         }
     }
 
@@ -865,6 +1038,7 @@ impl Simulation {
             .check_states(&v[STATE_HEADER..], model.states_per_rotor())
             .and_then(|()| outer.check_outputs(&snapshot.outputs))
             .map_err(SimulationError::OutsideEnvelope)?;
+        let level = self.level_memory_of(model, snapshot)?;
         if let Some((model, effects)) = rebuilt {
             self.model = model;
             self.effects = effects;
@@ -879,7 +1053,43 @@ impl Simulation {
         self.states.extend_from_slice(&v[STATE_HEADER..]);
         self.outputs = snapshot.outputs.clone();
         self.end_rates = None;
+        self.level = level;
         Ok(())
+    }
+
+    /// A snapshot's level-flight trim memory, checked: empty, or trimmed inputs the limits accept
+    /// followed by as many finite unknowns as this model's trim has, in level-flight trim only.
+    fn level_memory_of(
+        &self,
+        model: &Rotorcraft,
+        snapshot: &SimulationSnapshot,
+    ) -> Result<Option<LevelTrimMemory>, SimulationError> {
+        let v = &snapshot.level_trim;
+        if v.is_empty() {
+            return Ok(None);
+        }
+        let unknowns = level_flight::unknown_count(model);
+        let invalid = |reason: String| Err(SimulationError::Input(format!("level trim: {reason}")));
+        if !snapshot.options.trim_level_flight {
+            return invalid("a trim memory without level-flight trim".into());
+        }
+        if v.len() != SimulationInputs::COUNT + unknowns {
+            return invalid(format!(
+                "{} values, this model needs {}",
+                v.len(),
+                SimulationInputs::COUNT + unknowns
+            ));
+        }
+        if v.iter().any(|x| !x.is_finite()) {
+            return invalid("a non-finite value".into());
+        }
+        let (inputs, unknowns) = v.split_at(SimulationInputs::COUNT);
+        let inputs = SimulationInputs::from_array(inputs.try_into().expect("COUNT values"));
+        self.limits.check(&inputs)?;
+        Ok(Some(LevelTrimMemory {
+            inputs: negligible_as_zero(inputs),
+            unknowns: unknowns.to_vec(),
+        }))
     }
 
     /// This simulation's effects with a snapshot's switches and parameters, each checked.
@@ -1174,6 +1384,8 @@ impl Simulation {
             self.collective_used,
             self.inputs.weight,
         );
+        outputs.cyclic_lateral_used = self.inputs.cyclic_lateral;
+        outputs.cyclic_longitudinal_used = self.inputs.cyclic_longitudinal;
         if self.options.heave_dynamics {
             outputs.climb_rate = self.climb_rate;
             outputs.height_above_ground = self.height;
@@ -1201,6 +1413,13 @@ fn build_model(
     options: &SimulationOptions,
 ) -> Result<Rotorcraft, SimulationError> {
     let inflow = InflowChoice::parse(&options.inflow).map_err(ModelError::Inflow)?;
+    if options.trim_level_flight && options.heave_dynamics {
+        return Err(SimulationError::Input(
+            "level-flight trim balances the aircraft at the climb-rate input, heave dynamics \
+             integrates the climb rate: switch one off"
+                .into(),
+        ));
+    }
     let mut aircraft = aircraft.clone();
     aircraft.model.radial_stations = options.radial_stations;
     aircraft.model.azimuth_stations = options.azimuth_stations;
@@ -1241,6 +1460,12 @@ pub fn outputs_from(
         hub_roll_moment: loads.rotors.iter().map(|r| r.hub_roll_moment).sum(),
         hub_pitch_moment: loads.rotors.iter().map(|r| r.hub_pitch_moment).sum(),
         collective_used: collective,
+        // The caller sets what it applied besides the collective.
+        cyclic_lateral_used: 0.0,
+        cyclic_longitudinal_used: 0.0,
+        pitch_attitude: 0.0,
+        roll_attitude: 0.0,
+        power_parasite: 0.0,
         thrust_coefficient: first.coefficients.thrust,
         power_coefficient: first.coefficients.power,
         // Undefined without power absorbed: 0 then (and never an overflow to ∞).

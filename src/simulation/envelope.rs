@@ -27,6 +27,9 @@ use crate::atmosphere::{AirState, STANDARD_GRAVITY};
 use crate::effects::{download, drivetrain_losses, tail_rotor};
 use crate::model::{MAX_ROTORS, OperatingPoint, ROTOR_SPEED_RATIO_RANGE, Rotorcraft};
 
+/// Largest cyclic, pitch or roll angle an output may report \[rad\].
+const RIGHT_ANGLE: f64 = std::f64::consts::FRAC_PI_2;
+
 /// Largest force coefficient of a blade section the envelope allows (twice a flat plate's).
 pub const FORCE_COEFFICIENT: f64 = 4.0;
 
@@ -247,6 +250,16 @@ impl Envelope {
             ("hub_roll_moment", o.hub_roll_moment, total_moment),
             ("hub_pitch_moment", o.hub_pitch_moment, total_moment),
             ("collective_used", o.collective_used, collective),
+            ("power_parasite", o.power_parasite, self.rotor_power),
+            // No trim or cyclic input tilts anything beyond a right angle.
+            ("cyclic_lateral_used", o.cyclic_lateral_used, RIGHT_ANGLE),
+            (
+                "cyclic_longitudinal_used",
+                o.cyclic_longitudinal_used,
+                RIGHT_ANGLE,
+            ),
+            ("pitch_attitude", o.pitch_attitude, RIGHT_ANGLE),
+            ("roll_attitude", o.roll_attitude, RIGHT_ANGLE),
         ]) {
             let inside = value.abs() <= bound; // false for NaN
             if !inside {

@@ -884,6 +884,7 @@ impl<'a> Runner<'a> {
         let options = SimulationOptions {
             inflow,
             trim_collective: value("trim_collective") != 0.0,
+            trim_level_flight: value("trim_level_flight") != 0.0,
             heave_dynamics: value("heave_dynamics") != 0.0,
             radial_stations: value("radial_stations") as usize,
             azimuth_stations: value("azimuth_stations") as usize,

@@ -119,6 +119,13 @@ impl LevelFlightTrim {
     }
 }
 
+/// Length of a level-flight trim's solution vector for a model ([`LevelFlightTrim::unknowns`]):
+/// collective, two cyclics, pitch, every inflow state and three flap angles per flapping rotor.
+pub fn unknown_count(model: &Rotorcraft) -> usize {
+    let flapping = (0..model.rotor_count()).filter(|&i| model.flaps(i)).count();
+    problem::LEADING_UNKNOWNS + model.state_count() + 3 * flapping
+}
+
 /// Trim level or climbing flight (airspeed > 0; at zero airspeed, the hover trim).
 pub fn trim_level_flight(
     model: &Rotorcraft,
