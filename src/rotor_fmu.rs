@@ -456,7 +456,7 @@ fn model_info(simulation: &Simulation) -> Result<ModelInfo, String> {
         Variable::boolean("trim_level_flight", vr::TRIM_LEVEL_FLIGHT)
             .parameter()
             .start_bool(options.trim_level_flight)
-            .describe("Trim level (or climbing) flight at the airspeed and climb_rate inputs: collective, cyclic and fuselage pitch balance weight and fuselage drag (outputs collective_used, cyclic_*_used, pitch_attitude); the collective and cyclic inputs are ignored; re-trimmed from the last trim whenever an input changes, a trim that fails is a Discard; not with heave_dynamics"),
+            .describe("Trim level (or climbing) flight at the airspeed and climb_rate inputs: collective, cyclic and fuselage pitch balance weight and fuselage drag (outputs collective_used, cyclic_*_used, pitch_attitude); the collective and cyclic inputs are ignored; re-trimmed from the last trim whenever an input changes, a trim that fails is a Discard; takes precedence over heave_dynamics (trimmed, nothing heaves)"),
     );
     variables.push(
         Variable::boolean("heave_dynamics", vr::HEAVE_DYNAMICS)
@@ -1588,14 +1588,34 @@ mod tests {
         assert_eq!(output(&mut level, "pitch_attitude"), 0.0);
     }
 
+    /// Trimmed, nothing heaves: heave_dynamics changes no output of the level-flight trim.
     #[test]
-    fn level_flight_trim_with_heave_dynamics_is_refused() {
+    fn level_flight_trim_takes_precedence_over_heave_dynamics() {
+        let mut plain = level_flight_fmu(40.0);
         let mut model = RotorFmu::from_aircraft_toml(&t625()).unwrap();
         model.set_boolean(vr::TRIM_LEVEL_FLIGHT, true).unwrap();
         model.set_boolean(vr::HEAVE_DYNAMICS, true).unwrap();
-        match model.exit_initialization_mode() {
-            Err(ModelFailure::Error(reason)) => assert!(reason.contains("heave"), "{reason}"),
-            other => panic!("expected an error, got {other:?}"),
+        model
+            .set_real(vr::FIRST_INPUT + 1, 5500.0 * 9.80665)
+            .unwrap();
+        model.set_real(vr::FIRST_INPUT + 7, 40.0).unwrap();
+        model.exit_initialization_mode().unwrap();
+        for _ in 0..3 {
+            model.do_step(0.0, 0.01).unwrap();
+            plain.do_step(0.0, 0.01).unwrap();
+        }
+        assert_eq!(output_bits(&mut model), output_bits(&mut plain));
+    }
+
+    /// The FMU's output value references follow [`SimulationOutputs::scalars`] (importers and
+    /// the fuzz runner read the outputs as that array).
+    #[test]
+    fn output_references_follow_the_scalar_order() {
+        let values: [f64; SimulationOutputs::SCALARS] = std::array::from_fn(|k| k as f64 + 0.5);
+        let outputs = SimulationOutputs::from_scalars(values, Vec::new());
+        assert_eq!(OUTPUTS.len(), SimulationOutputs::SCALARS);
+        for (k, output) in OUTPUTS.iter().enumerate() {
+            assert_eq!((output.4)(&outputs), values[k], "{}", output.0);
         }
     }
 

@@ -85,7 +85,8 @@ pub struct SimulationOptions {
     /// Trim level (or climbing) flight at the input airspeed and climb rate: collective, cyclic
     /// and fuselage pitch balance the aircraft ([`trim::level_flight`]); the collective and
     /// cyclic inputs are ignored. Re-trimmed, warm-started, whenever an input changes; the inflow
-    /// states are the trim's steady ones. Excludes `heave_dynamics`.
+    /// states are the trim's steady ones. It takes precedence over `heave_dynamics`: a trimmed
+    /// aircraft has no vertical acceleration, so height and climb rate are the inputs.
     pub trim_level_flight: bool,
     /// Integrate height and climb rate from thrust − weight instead of taking them as inputs.
     pub heave_dynamics: bool,
@@ -227,11 +228,6 @@ impl SimulationOutputs {
             hub_roll_moment,
             hub_pitch_moment,
             collective_used,
-            cyclic_lateral_used,
-            cyclic_longitudinal_used,
-            pitch_attitude,
-            roll_attitude,
-            power_parasite,
             thrust_coefficient,
             power_coefficient,
             figure_of_merit,
@@ -239,6 +235,11 @@ impl SimulationOutputs {
             vertical_acceleration,
             climb_rate,
             height_above_ground,
+            cyclic_lateral_used,
+            cyclic_longitudinal_used,
+            pitch_attitude,
+            roll_attitude,
+            power_parasite,
             rotors: _,
         } = *self;
         [
@@ -256,11 +257,6 @@ impl SimulationOutputs {
             hub_roll_moment,
             hub_pitch_moment,
             collective_used,
-            cyclic_lateral_used,
-            cyclic_longitudinal_used,
-            pitch_attitude,
-            roll_attitude,
-            power_parasite,
             thrust_coefficient,
             power_coefficient,
             figure_of_merit,
@@ -268,6 +264,11 @@ impl SimulationOutputs {
             vertical_acceleration,
             climb_rate,
             height_above_ground,
+            cyclic_lateral_used,
+            cyclic_longitudinal_used,
+            pitch_attitude,
+            roll_attitude,
+            power_parasite,
         ]
     }
 
@@ -288,11 +289,6 @@ impl SimulationOutputs {
             hub_roll_moment,
             hub_pitch_moment,
             collective_used,
-            cyclic_lateral_used,
-            cyclic_longitudinal_used,
-            pitch_attitude,
-            roll_attitude,
-            power_parasite,
             thrust_coefficient,
             power_coefficient,
             figure_of_merit,
@@ -300,6 +296,11 @@ impl SimulationOutputs {
             vertical_acceleration,
             climb_rate,
             height_above_ground,
+            cyclic_lateral_used,
+            cyclic_longitudinal_used,
+            pitch_attitude,
+            roll_attitude,
+            power_parasite,
         ] = values;
         Self {
             power,
@@ -316,11 +317,6 @@ impl SimulationOutputs {
             hub_roll_moment,
             hub_pitch_moment,
             collective_used,
-            cyclic_lateral_used,
-            cyclic_longitudinal_used,
-            pitch_attitude,
-            roll_attitude,
-            power_parasite,
             thrust_coefficient,
             power_coefficient,
             figure_of_merit,
@@ -328,6 +324,11 @@ impl SimulationOutputs {
             vertical_acceleration,
             climb_rate,
             height_above_ground,
+            cyclic_lateral_used,
+            cyclic_longitudinal_used,
+            pitch_attitude,
+            roll_attitude,
+            power_parasite,
             rotors,
         }
     }
@@ -795,6 +796,7 @@ impl Simulation {
             self.time += dt;
             return Ok(());
         }
+        // Trimmed, the vertical force balances: no heave motion, whatever heave_dynamics says.
         let (height, climb) = (self.inputs.height_above_ground, self.inputs.climb_rate);
         let condition = self.flight_condition(height, climb)?;
         let warm = dt.and(self.level.as_ref()).map(|m| m.unknowns.as_slice());
@@ -1413,13 +1415,6 @@ fn build_model(
     options: &SimulationOptions,
 ) -> Result<Rotorcraft, SimulationError> {
     let inflow = InflowChoice::parse(&options.inflow).map_err(ModelError::Inflow)?;
-    if options.trim_level_flight && options.heave_dynamics {
-        return Err(SimulationError::Input(
-            "level-flight trim balances the aircraft at the climb-rate input, heave dynamics \
-             integrates the climb rate: switch one off"
-                .into(),
-        ));
-    }
     let mut aircraft = aircraft.clone();
     aircraft.model.radial_stations = options.radial_stations;
     aircraft.model.azimuth_stations = options.azimuth_stations;
