@@ -40,6 +40,14 @@ fn trim_power(airspeed: Option<f64>) -> f64 {
         .unwrap_or_else(|| panic!("no power in {json}"))
 }
 
+/// The T625-class FMU, packaged once per FMI version (the tests run in parallel and would
+/// otherwise write the same file at once).
+fn t625_fmu(version: FmiVersion) -> std::path::PathBuf {
+    static PACKAGING: std::sync::Mutex<()> = std::sync::Mutex::new(());
+    let _one_at_a_time = PACKAGING.lock().unwrap_or_else(|e| e.into_inner());
+    common::rotor_fmu_version("t625_class", version)
+}
+
 fn vr(name: &str) -> u32 {
     let toml = std::fs::read_to_string(common::repo().join("examples/aircraft/t625_class.toml"));
     let (_, info) = rotorfmu::rotor_fmu::from_aircraft_toml(&toml.unwrap()).unwrap();
@@ -77,7 +85,7 @@ fn relative(a: f64, b: f64) -> f64 {
 
 #[test]
 fn the_fmu_trimmed_power_at_60_m_s_is_trims_in_the_fmi_crate() {
-    let import: Fmi2Import = fmi::import::from_path(common::rotor_fmu_for("t625_class")).unwrap();
+    let import: Fmi2Import = fmi::import::from_path(t625_fmu(FmiVersion::Fmi2)).unwrap();
     let expected = trim_power(Some(60.0));
     let mut level = instance(&import, "level", true, 60.0);
     for k in 0..20 {
@@ -136,7 +144,7 @@ fn the_fmu_trimmed_power_at_60_m_s_is_trims_in_the_fmi_crate() {
 
 #[test]
 fn in_hover_the_level_flight_trim_is_the_hover_trim() {
-    let import: Fmi2Import = fmi::import::from_path(common::rotor_fmu_for("t625_class")).unwrap();
+    let import: Fmi2Import = fmi::import::from_path(t625_fmu(FmiVersion::Fmi2)).unwrap();
     let expected = trim_power(None);
     let mut level = instance(&import, "hover-level", true, 0.0);
     level.do_step(0.0, 0.01, true).unwrap();
@@ -161,7 +169,7 @@ fn in_hover_the_level_flight_trim_is_the_hover_trim() {
 fn fmpy_simulates_the_level_flight_trim_in_fmi_2_and_3() {
     let expected = [trim_power(Some(60.0)), trim_power(Some(45.0))];
     for version in [FmiVersion::Fmi2, FmiVersion::Fmi3] {
-        let fmu = common::rotor_fmu_version("t625_class", version);
+        let fmu = t625_fmu(version);
         let run = common::run_python(
             "fmpy_level_trim.py",
             &[&fmu],

@@ -54,6 +54,36 @@ pub fn solve_joint<P: JointProblem + ?Sized>(
     start: DVector<f64>,
     jacobian: Option<DMatrix<f64>>,
 ) -> Result<JointSolution, NewtonFailure> {
+    solve_joint_with(problem, start, jacobian, &Settings::default())
+}
+
+/// How [`solve_joint_with`] stops and when it keeps its Broyden-updated Jacobian.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Settings {
+    /// Largest residual (max norm) accepted as converged.
+    pub tolerance: f64,
+    /// A full step that brings the residual below this fraction of the last one keeps the
+    /// Jacobian (Broyden update); a weaker step rebuilds it by finite differences.
+    pub broyden_keep_ratio: f64,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Settings {
+            tolerance: TOLERANCE,
+            broyden_keep_ratio: 0.5,
+        }
+    }
+}
+
+/// [`solve_joint`] with its own tolerance and Broyden policy (a coarse stage that only starts a
+/// finer solve need not converge to round-off).
+pub fn solve_joint_with<P: JointProblem + ?Sized>(
+    problem: &P,
+    start: DVector<f64>,
+    jacobian: Option<DMatrix<f64>>,
+    settings: &Settings,
+) -> Result<JointSolution, NewtonFailure> {
     let n = problem.unknown_count();
     let mut loads = vec![RotorLoads::default(); problem.rotor_count()];
     let mut z = start;
@@ -68,7 +98,7 @@ pub fn solve_joint<P: JointProblem + ?Sized>(
         if !norm.is_finite() {
             return Err(NewtonFailure);
         }
-        if norm < TOLERANCE {
+        if norm < settings.tolerance {
             return Ok(JointSolution {
                 unknowns: z,
                 iterations: iteration - 1,
@@ -85,7 +115,7 @@ pub fn solve_joint<P: JointProblem + ?Sized>(
             let z_try = &z + scale * &delta;
             let r_try = problem.evaluate(&z_try, &mut loads);
             if r_try.amax().is_finite() && (r_try.amax() < norm || scale < 1.0 / 64.0) {
-                if scale == 1.0 && r_try.amax() < 0.5 * norm {
+                if scale == 1.0 && r_try.amax() < settings.broyden_keep_ratio * norm {
                     // Broyden: J += (Δr − J Δz) Δzᵀ / (Δzᵀ Δz).
                     let dr = &r_try - &r;
                     let correction = (dr - &*j * &delta) / delta.norm_squared();

@@ -224,11 +224,25 @@ fn solve_staged(
     let staged = model.coarse_twin().and_then(|coarse| {
         let coarse_op = coarse.operating_point(condition).ok()?;
         let coarse_problem = LevelFlightProblem::new(coarse, &coarse_op);
-        let first = newton::solve_joint(&coarse_problem, start.clone(), None).ok()?;
-        newton::solve_joint(problem, first.unknowns, first.jacobian).ok()
+        let first =
+            newton::solve_joint_with(&coarse_problem, start.clone(), None, &COARSE_STAGE).ok()?;
+        newton::solve_joint_with(problem, first.unknowns, first.jacobian, &FULL_STAGE).ok()
     });
     staged.or_else(|| newton::solve_joint(problem, start, None).ok())
 }
+
+/// The coarse stage only starts the full-grid solve, whose answer differs from the coarse one
+/// by ~1e-6 in the residual's units: converging it further buys nothing. Each stage keeps its
+/// Broyden Jacobian while a step cuts the residual by at least a tenth (rebuilding it costs one
+/// evaluation per unknown).
+const COARSE_STAGE: newton::Settings = newton::Settings {
+    tolerance: 1e-7,
+    broyden_keep_ratio: 0.9,
+};
+const FULL_STAGE: newton::Settings = newton::Settings {
+    tolerance: 1e-13,
+    broyden_keep_ratio: 0.9,
+};
 
 /// First guess: the thrust tilted forward by D/W, momentum inflow, collective from momentum and
 /// blade-element theory, no cyclic, no flapping.
