@@ -5,18 +5,20 @@
 # interpreter's own count moves by several thousand instructions between runs, so read it as
 # ± a few per cent.
 #
-# usage: examples/bench_callgrind.sh [build/rotorfmu.fmu] [build/cnull/NullFMU.fmu]
+# usage: examples/bench_callgrind.sh [build/rotorfmu.fmu] [build/cnull/NullFMU.fmu] [--vary]
+# (--vary: every input changes every step, see bench_master_loop.py)
 set -euo pipefail
 repo="$(cd "$(dirname "$0")/.." && pwd)"
 python="${ROTORFMU_PYTHON:-$repo/.venv/bin/python}"
 rotor_fmu="${1:-$repo/build/rotorfmu.fmu}" null_fmu="${2:-$repo/build/cnull/NullFMU.fmu}"
+extra=("${@:3}")
 work="$(mktemp -d)"
 per_step() {
     local which="$1" counts=()
     for steps in 500 1500; do
         PYTHONMALLOC=malloc valgrind --tool=callgrind --callgrind-out-file="$work/cg.$which.$steps" \
             "$python" "$repo/examples/bench_master_loop.py" "$rotor_fmu" "$null_fmu" \
-            --only "$which" --steps "$steps" >/dev/null 2>&1
+            --only "$which" --steps "$steps" "${extra[@]}" >/dev/null 2>&1
         counts+=("$(awk '/^summary:/ {print $2}' "$work/cg.$which.$steps")")
     done
     echo $(( (counts[1] - counts[0]) / 1000 ))  # per step: the difference over 1 000 steps

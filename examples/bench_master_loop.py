@@ -9,9 +9,15 @@ is shared. Any do-nothing FMU with at least 4 inputs and 8 outputs can stand in 
     target/release/rotorfmu fmu -o build/rotorfmu.fmu      # Dragon 50
     bash ../shared/bench/make_nullfmu.sh build/cnull       # build/cnull/NullFMU.fmu
     .venv/bin/python examples/bench_master_loop.py build/rotorfmu.fmu build/cnull/NullFMU.fmu
+    .venv/bin/python examples/bench_master_loop.py build/rotorfmu.fmu build/cnull/NullFMU.fmu --vary
+
+With --vary every input changes every step (collective, weight, rotor speed, airspeed), as in a
+co-simulation with other FMUs: nothing the rotor FMU computed for the last step's inputs can be
+reused.
 """
 
 import argparse
+import math
 import os
 import statistics
 import time
@@ -43,11 +49,28 @@ class Loop:
         self.values = [float(variables[name].start) for name in inputs]
         self.outputs = [variables[name].valueReference for name in outputs]
         self.time = 0.0
+        self.schedule = None
+
+    def vary(self, starts):
+        """Change every input every step from now on (a table of 1 000 steps, repeated)."""
+        self.schedule = varying_inputs(starts)
 
     def run(self, steps, step=1e-3):
         """Seconds per step of `steps` master-loop iterations."""
         slave, inputs, values, outputs = self.slave, self.inputs, self.values, self.outputs
         now = self.time
+        if self.schedule is not None:
+            schedule = self.schedule
+            rows = len(schedule)
+            start = time.perf_counter()
+            for index in range(steps):
+                slave.setReal(inputs, schedule[index % rows])
+                slave.doStep(now, step)
+                slave.getReal(outputs)
+                now += step
+            elapsed = time.perf_counter() - start
+            self.time = now
+            return elapsed / steps
         start = time.perf_counter()
         for _ in range(steps):
             slave.setReal(inputs, values)
@@ -57,6 +80,22 @@ class Loop:
         elapsed = time.perf_counter() - start
         self.time = now
         return elapsed / steps
+
+
+def varying_inputs(starts, rows=1000, step=1e-3):
+    """Inputs that move every step around their start values: the first (collective) ±0.5° at
+    3 Hz, the others ±2 %, ±1 %, ±1 % at 0.9, 1.7 and 2.3 Hz (an airspeed starting at 0 stays 0).
+    One table for both FMUs, so the master does the same work for each."""
+    table = []
+    for row in range(rows):
+        t = row * step
+        table.append([
+            starts[0] + math.radians(0.5) * math.sin(2 * math.pi * 3.0 * t),
+            starts[1] * (1 + 0.02 * math.sin(2 * math.pi * 0.9 * t)),
+            starts[2] * (1 + 0.01 * math.sin(2 * math.pi * 1.7 * t)),
+            starts[3] * (1 + 0.01 * math.sin(2 * math.pi * 2.3 * t)),
+        ])
+    return table
 
 
 def null_loop(null_fmu):
@@ -69,9 +108,12 @@ def null_loop(null_fmu):
     return Loop(null_fmu, null_inputs, null_outputs)
 
 
-def measure(rotor_fmu, null_fmu, runs=5, steps=20000):
+def measure(rotor_fmu, null_fmu, runs=5, steps=20000, vary=False):
     rotor = Loop(rotor_fmu, ROTOR_INPUTS, ROTOR_OUTPUTS)
     null = null_loop(null_fmu)
+    if vary:
+        rotor.vary(rotor.values)
+        null.vary(rotor.values)
     rotor.run(steps // 10)  # warm up caches and the inflow transient
     null.run(steps // 10)
     pairs = []
@@ -91,19 +133,25 @@ if __name__ == "__main__":
     parser.add_argument("null_fmu", help="NullFMU.fmu built by ../shared/bench/make_nullfmu.sh")
     parser.add_argument("--runs", type=int, default=5, help="alternating runs (at least 3)")
     parser.add_argument("--steps", type=int, default=20000, help="steps per run")
+    parser.add_argument("--vary", action="store_true",
+                        help="change every input every step (as a co-simulation with other FMUs does)")
     parser.add_argument("--only", choices=["rotor", "null"], help="run that loop once, untimed (for callgrind)")
     arguments = parser.parse_args()
     if arguments.only:
-        loop = Loop(arguments.rotor_fmu, ROTOR_INPUTS, ROTOR_OUTPUTS) if arguments.only == "rotor" else null_loop(arguments.null_fmu)
+        rotor = Loop(arguments.rotor_fmu, ROTOR_INPUTS, ROTOR_OUTPUTS)
+        loop = rotor if arguments.only == "rotor" else null_loop(arguments.null_fmu)
+        if arguments.vary:
+            loop.vary(rotor.values)
         loop.run(arguments.steps)
         raise SystemExit(0)
     if arguments.runs < 3:
         parser.error("--runs must be at least 3")
     null_name = read_model_description(arguments.null_fmu).modelName
     load_before = os.getloadavg()
-    pairs = measure(arguments.rotor_fmu, arguments.null_fmu, arguments.runs, arguments.steps)
+    pairs = measure(arguments.rotor_fmu, arguments.null_fmu, arguments.runs, arguments.steps, arguments.vary)
     load_after = os.getloadavg()
-    print(f"master loop: set {len(ROTOR_INPUTS)} inputs, doStep 1 ms, get {len(ROTOR_OUTPUTS)} outputs; "
+    held = "changed every step" if arguments.vary else "held"
+    print(f"master loop: set {len(ROTOR_INPUTS)} inputs ({held}), doStep 1 ms, get {len(ROTOR_OUTPUTS)} outputs; "
           f"{arguments.runs} alternating runs of {arguments.steps} steps")
     print(f"load average (1/5/15 min): before {load_before[0]:.2f}/{load_before[1]:.2f}/{load_before[2]:.2f}, "
           f"after {load_after[0]:.2f}/{load_after[1]:.2f}/{load_after[2]:.2f}, on {os.cpu_count()} cores")

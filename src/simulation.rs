@@ -1,8 +1,9 @@
 //! Time-domain simulation: the rotor model with inflow states (and an optional heave degree of
 //! freedom) advanced by [`Simulation::step`]. This is what the FMU wraps; inputs and outputs are SI.
 //!
-//! The step is split into RK4 sub-steps no longer than 1.5/|λ_max|, where λ_max is the fastest
-//! inflow (or heave) eigenvalue estimate, so any communication step is stable.
+//! The step is split into second-order Runge–Kutta (Ralston) sub-steps no longer than
+//! [`STABLE_SUBSTEP`]/|λ_max|, where λ_max is the fastest inflow (or heave) eigenvalue estimate,
+//! so any communication step is stable.
 //!
 //! Fail loud, never wrong: inputs are checked against [`limits`] (the ranges the FMU declares);
 //! after every initialization and step the states and outputs must lie in the physical
@@ -42,8 +43,13 @@ fn zero_if_negligible(value: f64) -> f64 {
     if value.abs() < NEGLIGIBLE { 0.0 } else { value }
 }
 
-/// Most RK4 sub-steps one step may take; a longer step fails (the importer retries shorter).
+/// Most sub-steps one step may take; a longer step fails (the importer retries shorter).
 pub const MAX_SUBSTEPS: usize = 10_000;
+
+/// Largest h|λ_max| of a sub-step. Ralston's method is stable to h|λ| = 2 on the negative real
+/// axis (|1 + z + z²/2| ≤ 1); 1 leaves a factor 2 for the eigenvalue estimate's error and for the
+/// complex modes of the skewed wake, more than RK4 had at 1.5 (its limit 2.79).
+pub const STABLE_SUBSTEP: f64 = 1.0;
 
 /// The work budget the FMU arms for each call ([`crate::rotor::work`] units: one blade
 /// element evaluated once, 6–20 ns on the development machine), ≤ 0.4 s of model work.
@@ -341,8 +347,8 @@ pub struct Simulation {
     outputs: SimulationOutputs,
     /// State rates where the outputs were last evaluated (derived data, never serialized).
     end_rates: Option<EndOfStepRates>,
-    /// RK4 work space, kept between steps (derived data).
-    rk4_buffers: Vec<f64>,
+    /// Integrator work space, kept between steps (derived data).
+    substep_buffers: Vec<f64>,
     /// The accepted input ranges.
     limits: InputLimits,
     /// Blade-element work one call may do (None: unlimited).
@@ -354,8 +360,8 @@ pub struct Simulation {
 }
 
 /// The state rates at the end of a step, where the outputs are evaluated, with everything they
-/// depend on besides the model: the next step's first RK4 stage is the same evaluation when none
-/// of it changed in between (first-same-as-last), which saves one of five load evaluations.
+/// depend on besides the model: the next step's first stage is the same evaluation when none
+/// of it changed in between (first-same-as-last), which saves one of three load evaluations.
 #[derive(Debug, Clone)]
 struct EndOfStepRates {
     inputs: SimulationInputs,
@@ -495,7 +501,7 @@ impl Simulation {
             collective_used: inputs.collective,
             outputs,
             end_rates: None,
-            rk4_buffers: Vec::new(),
+            substep_buffers: Vec::new(),
             limits,
             work_budget: None,
             rollback: Vec::new(),
@@ -734,13 +740,13 @@ impl Simulation {
             .model
             .fastest_rate(&op, &self.states)
             .max(self.heave_rate(&op));
-        let needed = (dt * rate / 1.5).ceil().max(1.0);
+        let needed = (dt * rate / STABLE_SUBSTEP).ceil().max(1.0);
         let affordable = needed <= MAX_SUBSTEPS as f64; // false for NaN
         if !affordable {
             return Err(SimulationError::TooExpensive(format!(
-                "a step of {dt} s needs {needed:e} RK4 sub-steps (fastest inflow mode {rate:.4e} 1/s), \
+                "a step of {dt} s needs {needed:e} sub-steps (fastest inflow mode {rate:.4e} 1/s), \
                  more than the {MAX_SUBSTEPS} one step may take: use steps of at most {:.4e} s",
-                MAX_SUBSTEPS as f64 * 1.5 / rate
+                MAX_SUBSTEPS as f64 * STABLE_SUBSTEP / rate
             )));
         }
         let substeps = needed as usize;
@@ -750,7 +756,7 @@ impl Simulation {
             if self.options.trim_collective {
                 self.collective_used = self.collective_for_lift(&op)?;
             }
-            self.rk4(&mut op, h)?;
+            self.substep(&mut op, h)?;
         }
         self.time += dt;
         // Without heave the flight condition did not move during the step: reuse its flow.
@@ -1028,16 +1034,21 @@ impl Simulation {
         })
     }
 
-    /// One RK4 sub-step of inflow states (and heave).
-    fn rk4(&mut self, op: &mut OperatingPoint, h: f64) -> Result<(), SimulationError> {
+    /// One sub-step of inflow states (and heave): Ralston's two-stage, second-order Runge–Kutta
+    /// method (Ralston 1962, "Runge–Kutta methods with minimum error bounds"),
+    /// y₁ = y + h(k₀ + 3k₁)/4 with k₁ = f(y + 2h k₀/3). Its error constants are the smallest of
+    /// the two-stage methods; at 1 ms the inflow modes are resolved (h|λ| ≤ 0.1 in hover, ≈ 0.4 at
+    /// μ = 0.42 on the Dragon 50), so the second order costs ≈ 1e-4 of a transient's size
+    /// against RK4 (`examples/bench_step_accuracy.rs`) for half the load evaluations.
+    fn substep(&mut self, op: &mut OperatingPoint, h: f64) -> Result<(), SimulationError> {
         let heave = self.options.heave_dynamics;
         let len = self.integrated_len();
         // Buffers kept from the last step (taken out so `self` stays borrowable): a step
         // allocates and clears nothing here.
-        let mut buffers = std::mem::take(&mut self.rk4_buffers);
-        buffers.resize(6 * len, 0.0);
-        let result = self.rk4_with(&mut buffers, op, h);
-        self.rk4_buffers = buffers;
+        let mut buffers = std::mem::take(&mut self.substep_buffers);
+        buffers.resize(4 * len, 0.0);
+        let result = self.substep_with(&mut buffers, op, h);
+        self.substep_buffers = buffers;
         let (height, climb) = result?;
         if let (true, Some(height), Some(climb)) = (heave, height, climb) {
             self.height = height.max(0.0);
@@ -1047,9 +1058,9 @@ impl Simulation {
         Ok(())
     }
 
-    /// [`Self::rk4`] in the given work space; returns the new height and climb rate (heave).
+    /// [`Self::substep`] in the given work space; returns the new height and climb rate (heave).
     #[allow(clippy::type_complexity)]
-    fn rk4_with(
+    fn substep_with(
         &mut self,
         buffers: &mut [f64],
         op: &OperatingPoint,
@@ -1060,17 +1071,14 @@ impl Simulation {
         let len = self.integrated_len();
         let (y, rest) = buffers.split_at_mut(len);
         let (stage, rest) = rest.split_at_mut(len);
-        let (k0, rest) = rest.split_at_mut(len);
-        let (k1, rest) = rest.split_at_mut(len);
-        let (k2, k3) = rest.split_at_mut(len);
-        let k = [k0, k1, k2, k3];
+        let (k0, k1) = rest.split_at_mut(len);
+        let k = [k0, k1];
         self.integrated_into(y);
         stage.copy_from_slice(y);
-        for s in 0..4 {
-            if s > 0 {
-                let factor = if s == 3 { h } else { 0.5 * h };
+        for s in 0..2 {
+            if s == 1 {
                 for j in 0..len {
-                    stage[j] = y[j] + factor * k[s - 1][j];
+                    stage[j] = y[j] + 2.0 / 3.0 * h * k[0][j];
                 }
             }
             if s == 0
@@ -1094,9 +1102,7 @@ impl Simulation {
             self.rates(op_ref, stage_states, k[s], &mut loads);
         }
         for j in 0..len {
-            y[j] = zero_if_negligible(
-                y[j] + h / 6.0 * (k[0][j] + 2.0 * k[1][j] + 2.0 * k[2][j] + k[3][j]),
-            );
+            y[j] = zero_if_negligible(y[j] + h * (0.25 * k[0][j] + 0.75 * k[1][j]));
         }
         if y.iter().any(|v| !v.is_finite()) {
             return Err(SimulationError::OutsideEnvelope(with_cause(
