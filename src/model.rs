@@ -862,6 +862,19 @@ impl Rotorcraft {
         loads: &mut [RotorLoads],
         rates: &mut [f64],
     ) {
+        self.state_rates_with_flows(op, controls, states, loads, rates);
+    }
+
+    /// [`Self::state_rates`], returning the coupled flows they were evaluated with (those of
+    /// [`Self::coupled_flows`] at these states), so a caller needing them does not recompute them.
+    pub fn state_rates_with_flows(
+        &self,
+        op: &OperatingPoint,
+        controls: &Controls,
+        states: &[f64],
+        loads: &mut [RotorLoads],
+        rates: &mut [f64],
+    ) -> Flows {
         let per = self.inflow.state_count();
         let (flows, mut elements) = self.loads_at(op, controls, states, None, loads, None);
         self.scale_element_loads(&mut elements);
@@ -894,6 +907,7 @@ impl Rotorcraft {
                 *rate *= op.omega[i];
             }
         }
+        flows
     }
 
     /// The loads the inflow equations see when κ acts on them (the T625 paper eq 7 form: thrust and
@@ -931,8 +945,17 @@ impl Rotorcraft {
 
     /// Largest state eigenvalue estimate [1/s] (sets the integrator's sub-step).
     pub fn fastest_rate(&self, op: &OperatingPoint, states: &[f64]) -> f64 {
+        self.fastest_rate_with_flows(op, states, &self.coupled_flows(op, states))
+    }
+
+    /// [`Self::fastest_rate`] with the coupled flows at these states already at hand.
+    pub fn fastest_rate_with_flows(
+        &self,
+        op: &OperatingPoint,
+        states: &[f64],
+        flows: &[DiscFlow],
+    ) -> f64 {
         let per = self.inflow.state_count();
-        let flows = self.coupled_flows(op, states);
         (0..self.rotors.len())
             .map(|i| {
                 let feedback = self.aircraft.rotors[i].solidity() * self.rotors[i].lift_curve_slope
