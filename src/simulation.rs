@@ -19,7 +19,8 @@ use crate::atmosphere::{AirState, STANDARD_GRAVITY};
 use crate::effects::{EffectError, EffectSet, EffectState};
 use crate::inflow::InflowChoice;
 use crate::model::{
-    AircraftLoads, Controls, FlightCondition, MAX_ROTORS, ModelError, OperatingPoint, Rotorcraft,
+    AircraftLoads, Controls, FlightCondition, Flows, MAX_ROTORS, ModelError, OperatingPoint,
+    Rotorcraft,
 };
 use crate::rotor::{RotorLoads, work};
 use crate::trim::{self, TrimError, TrimProblem, brent, newton};
@@ -349,6 +350,8 @@ pub struct Simulation {
     end_rates: Option<EndOfStepRates>,
     /// Integrator work space, kept between steps (derived data).
     substep_buffers: Vec<f64>,
+    /// The last step's operating point and envelope (derived data, never serialized).
+    condition: Option<ConditionCache>,
     /// The accepted input ranges.
     limits: InputLimits,
     /// Blade-element work one call may do (None: unlimited).
@@ -357,6 +360,16 @@ pub struct Simulation {
     rollback: Vec<f64>,
     /// Work units the last initialization or step used.
     last_call_work: u64,
+}
+
+/// The operating point of a step without heave and its envelope, with the inputs they were made
+/// from: they depend on nothing else but the model (a rebuilt model drops them), so a step at
+/// bit-for-bit the same inputs reuses them.
+#[derive(Debug, Clone)]
+struct ConditionCache {
+    inputs: [u64; SimulationInputs::COUNT],
+    op: OperatingPoint,
+    envelope: Envelope,
 }
 
 /// The state rates at the end of a step, where the outputs are evaluated, with everything they
@@ -369,6 +382,9 @@ struct EndOfStepRates {
     /// The integrated vector (states, then height and climb rate with heave) and its rates.
     integrated: Vec<f64>,
     rates: Vec<f64>,
+    /// [`Rotorcraft::fastest_rate`] there, from the same coupled flows (sets the next step's
+    /// sub-steps when nothing changed).
+    fastest_rate: f64,
 }
 
 impl EndOfStepRates {
@@ -502,6 +518,7 @@ impl Simulation {
             outputs,
             end_rates: None,
             substep_buffers: Vec::new(),
+            condition: None,
             limits,
             work_budget: None,
             rollback: Vec::new(),
@@ -600,6 +617,7 @@ impl Simulation {
         self.model = model;
         self.options = options;
         self.end_rates = None;
+        self.condition = None;
         Ok(())
     }
 
@@ -631,6 +649,7 @@ impl Simulation {
         self.model = build_model(&self.aircraft, &effects, &self.options)?;
         self.effects = effects;
         self.end_rates = None;
+        self.condition = None;
         Ok(())
     }
 
@@ -695,6 +714,7 @@ impl Simulation {
             self.states.copy_from_slice(&saved[STATE_HEADER..]);
             self.rollback = saved;
             self.end_rates = None;
+            self.condition = None;
         }
         result
     }
@@ -732,14 +752,30 @@ impl Simulation {
     /// operating point at the end of the step.
     fn advance(&mut self, dt: f64) -> Result<OperatingPoint, SimulationError> {
         self.limits.check(&self.inputs)?;
-        let op = self.operating_point()?;
+        let op = match &self.condition {
+            Some(held) if !self.options.heave_dynamics && held.inputs == self.inputs.bits() => {
+                held.op.clone()
+            }
+            _ => {
+                let op = self.operating_point()?;
+                if !self.options.heave_dynamics {
+                    self.condition = Some(ConditionCache {
+                        inputs: self.inputs.bits(),
+                        envelope: Envelope::at(&self.model, &op, self.inputs.weight),
+                        op: op.clone(),
+                    });
+                }
+                op
+            }
+        };
         if !self.options.trim_collective {
             self.collective_used = self.inputs.collective;
         }
-        let rate = self
-            .model
-            .fastest_rate(&op, &self.states)
-            .max(self.heave_rate(&op));
+        let inflow_rate = match &self.end_rates {
+            Some(end) if self.end_rates_hold(end) => end.fastest_rate,
+            _ => self.model.fastest_rate(&op, &self.states),
+        };
+        let rate = inflow_rate.max(self.heave_rate(&op));
         let needed = (dt * rate / STABLE_SUBSTEP).ceil().max(1.0);
         let affordable = needed <= MAX_SUBSTEPS as f64; // false for NaN
         if !affordable {
@@ -776,7 +812,13 @@ impl Simulation {
                 .and_then(|()| self.limits.check_value(6, self.climb_rate))
                 .map_err(|e| outside(format!("heave dynamics: {e}")))?;
         }
-        let envelope = Envelope::at(&self.model, op, self.inputs.weight);
+        let envelope = match &self.condition {
+            // The operating point of a step without heave is the one made from the inputs.
+            Some(held) if !self.options.heave_dynamics && held.inputs == self.inputs.bits() => {
+                held.envelope
+            }
+            _ => Envelope::at(&self.model, op, self.inputs.weight),
+        };
         envelope
             .check_states(&self.states, self.model.states_per_rotor())
             .map_err(outside)?;
@@ -885,6 +927,7 @@ impl Simulation {
         self.states.extend_from_slice(&v[STATE_HEADER..]);
         self.outputs = snapshot.outputs.clone();
         self.end_rates = None;
+        self.condition = None;
         Ok(())
     }
 
@@ -1113,6 +1156,23 @@ impl Simulation {
         Ok((y.get(n).copied(), y.get(n + 1).copied()))
     }
 
+    /// Whether `end` was evaluated at the current inputs, collective and integrated vector (as
+    /// [`EndOfStepRates::matches`], without building the vector).
+    fn end_rates_hold(&self, end: &EndOfStepRates) -> bool {
+        let n = self.states.len();
+        let same = |a: f64, b: f64| a.to_bits() == b.to_bits();
+        end.inputs.bits() == self.inputs.bits()
+            && same(end.collective, self.collective_used)
+            && end.integrated.len() == self.integrated_len()
+            && end.integrated[..n]
+                .iter()
+                .zip(&self.states)
+                .all(|(&a, &b)| same(a, b))
+            && (!self.options.heave_dynamics
+                || (same(end.integrated[n], self.height)
+                    && same(end.integrated[n + 1], self.climb_rate)))
+    }
+
     /// Length of the integrated vector: the inflow states, then height and climb rate with heave.
     fn integrated_len(&self) -> usize {
         self.states.len() + if self.options.heave_dynamics { 2 } else { 0 }
@@ -1128,23 +1188,26 @@ impl Simulation {
         }
     }
 
-    /// State rates (and heave rates) at these states, with the rotor loads they come from.
+    /// State rates (and heave rates) at these states, with the rotor loads they come from;
+    /// returns the coupled flows they were evaluated with.
     fn rates(
         &self,
         op: &OperatingPoint,
         states: &[f64],
         rates: &mut [f64],
         loads: &mut [RotorLoads; MAX_ROTORS],
-    ) {
+    ) -> Flows {
         let n = states.len();
         let loads = &mut loads[..self.model.rotor_count()];
-        self.model
-            .state_rates(op, &self.controls(), states, loads, &mut rates[..n]);
+        let flows =
+            self.model
+                .state_rates_with_flows(op, &self.controls(), states, loads, &mut rates[..n]);
         if self.options.heave_dynamics {
             let mass = self.inputs.weight / STANDARD_GRAVITY;
             rates[n] = op.condition.climb_rate;
             rates[n + 1] = (self.model.vertical_force(op, loads) - op.required_lift) / mass;
         }
+        flows
     }
 
     /// Outputs at the current states, with the state rates evaluated there (they start the next
@@ -1157,14 +1220,17 @@ impl Simulation {
             collective: self.collective_used,
             integrated: Vec::new(),
             rates: Vec::new(),
+            fastest_rate: 0.0,
         });
         let len = self.integrated_len();
         end.integrated.resize(len, 0.0);
         self.integrated_into(&mut end.integrated);
         end.rates.resize(len, 0.0);
         let mut coefficients = [RotorLoads::default(); MAX_ROTORS];
-        self.rates(op, &end.integrated[..n], &mut end.rates, &mut coefficients);
-        let flows = self.model.coupled_flows(op, &self.states);
+        // The flows of the rates are those at the current states: computed once, for the rates,
+        // the sub-step size of the next step and the dimensional loads.
+        let flows = self.rates(op, &end.integrated[..n], &mut end.rates, &mut coefficients);
+        end.fastest_rate = self.model.fastest_rate_with_flows(op, &self.states, &flows);
         let loads = self.model.dimensional(
             op,
             &self.states,
