@@ -7,8 +7,10 @@
 //!
 //! `compare` prints, per trajectory and output, the largest difference over the run relative to
 //! the largest magnitude of that output in the run (so near-zero outputs such as hover λs do
-//! not blow up), and the blade-element work per step ([`rotorfmu::rotor::work`] units).
-use rotorfmu::atmosphere::STANDARD_GRAVITY;
+//! not blow up), the blade-element work per step ([`rotorfmu::rotor::work`] units) and h·|λ_max|,
+//! the 1 ms step times the fastest inflow mode at the start.
+use rotorfmu::atmosphere::{AirState, STANDARD_GRAVITY};
+use rotorfmu::model::FlightCondition;
 use rotorfmu::reference_data::{DRAGON50_TOML, T625_CLASS_TOML};
 use rotorfmu::simulation::{Simulation, SimulationOutputs};
 use std::collections::BTreeMap;
@@ -127,9 +129,26 @@ const TRAJECTORIES: [Trajectory; 8] = [
     },
 ];
 
+/// h·|λ_max| of a 1 ms step at the simulation's inputs and states (fastest inflow mode).
+fn step_stiffness(sim: &Simulation) -> f64 {
+    let i = sim.inputs();
+    let condition = FlightCondition {
+        air: AirState::isa(i.pressure_altitude, Some(i.outside_air_temperature)).unwrap(),
+        weight: i.weight,
+        rotor_speed: Some(i.rotor_speed),
+        wheel_height: Some(i.height_above_ground),
+        climb_rate: i.climb_rate,
+        airspeed: i.airspeed,
+    };
+    let op = sim.model().operating_point(&condition).unwrap();
+    let states = &sim.state_vector()[4..];
+    1e-3 * sim.model().fastest_rate(&op, states)
+}
+
 /// Steady start at the trajectory's airspeed (collective trimmed to the weight), then `steps`
-/// steps of 1 ms; returns every step's outputs and the median work per step.
-fn run(t: &Trajectory) -> (Vec<[f64; 8]>, u64) {
+/// steps of 1 ms; returns every step's outputs, the median work per step and h·|λ_max| at the
+/// start.
+fn run(t: &Trajectory) -> (Vec<[f64; 8]>, u64, f64) {
     let mut sim = Simulation::from_toml_str(t.toml, None).unwrap();
     let mut options = sim.options().clone();
     options.trim_collective = true;
@@ -144,6 +163,7 @@ fn run(t: &Trajectory) -> (Vec<[f64; 8]>, u64) {
     sim.set_options(options).unwrap();
     sim.set_inputs(inputs);
     let start = inputs;
+    let stiffness = step_stiffness(&sim);
     let mut rows = Vec::with_capacity(t.steps);
     let mut work = Vec::with_capacity(t.steps);
     for step in 0..t.steps {
@@ -166,7 +186,7 @@ fn run(t: &Trajectory) -> (Vec<[f64; 8]>, u64) {
         work.push(sim.last_call_work());
     }
     work.sort_unstable();
-    (rows, work[work.len() / 2])
+    (rows, work[work.len() / 2], stiffness)
 }
 
 fn main() {
@@ -182,15 +202,15 @@ fn main() {
     let runs: Vec<_> = TRAJECTORIES.iter().map(|t| (t.name, run(t))).collect();
     if mode == "record" {
         let mut csv = format!("trajectory,step,{}\n", OUTPUTS.join(","));
-        for (name, (rows, _)) in &runs {
+        for (name, (rows, ..)) in &runs {
             for (step, row) in rows.iter().enumerate() {
                 let cells: Vec<String> = row.iter().map(|v| format!("{v:e}")).collect();
                 writeln!(csv, "{name},{step},{}", cells.join(",")).unwrap();
             }
         }
         std::fs::write(path, csv).unwrap_or_else(|e| panic!("{path}: {e}"));
-        for (name, (_, work)) in &runs {
-            println!("{name}: median work per step {work}");
+        for (name, (_, work, stiffness)) in &runs {
+            println!("{name}: median work per step {work}, h|λ_max| {stiffness:.3}");
         }
         return;
     }
@@ -209,13 +229,14 @@ fn main() {
     }
     println!(
         "largest difference over each run / largest |value| in the run (before = {path})\n\
-         {:<32} {:>6} {}",
+         {:<32} {:>6} {:>6} {}",
         "trajectory",
         "work",
+        "h|λ|",
         OUTPUTS.map(|o| format!("{o:>17}")).join("")
     );
     let mut worst = [0.0f64; 8];
-    for (name, (rows, work)) in &runs {
+    for (name, (rows, work, stiffness)) in &runs {
         let old = &before[*name];
         let mut cells = String::new();
         for (j, worst) in worst.iter_mut().enumerate() {
@@ -225,15 +246,23 @@ fn main() {
                 .zip(old)
                 .map(|(a, b)| (a[j] - b[j]).abs())
                 .fold(0.0, f64::max);
-            let relative = if scale > 0.0 { diff / scale } else { diff };
-            *worst = worst.max(relative);
-            write!(cells, " {relative:>16.2e}").unwrap();
+            // An output that is round-off around zero (the twin rotors' summed roll moment in
+            // forward flight, ~1e-14 N m) has no size to compare with: its absolute difference
+            // is shown, marked "abs".
+            if scale > 1e-9 {
+                let relative = diff / scale;
+                *worst = worst.max(relative);
+                write!(cells, " {relative:>16.2e}").unwrap();
+            } else {
+                write!(cells, " {:>16}", format!("{diff:.1e} abs")).unwrap();
+            }
         }
-        println!("{name:<32} {work:>6}{cells}");
+        println!("{name:<32} {work:>6} {stiffness:>6.3}{cells}");
     }
     println!(
-        "{:<32} {:>6}{}",
+        "{:<32} {:>6} {:>6}{}",
         "largest",
+        "",
         "",
         worst.map(|w| format!(" {w:>16.2e}")).join("")
     );
