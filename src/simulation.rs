@@ -1080,9 +1080,9 @@ impl Simulation {
     /// One sub-step of inflow states (and heave): Ralston's two-stage, second-order Runge–Kutta
     /// method (Ralston 1962, "Runge–Kutta methods with minimum error bounds"),
     /// y₁ = y + h(k₀ + 3k₁)/4 with k₁ = f(y + 2h k₀/3). Its error constants are the smallest of
-    /// the two-stage methods; at 1 ms the inflow modes are resolved (h|λ| ≤ 0.1 in hover, ≈ 0.4 at
-    /// μ = 0.42 on the Dragon 50), so the second order costs ≈ 1e-4 of a transient's size
-    /// against RK4 (`examples/bench_step_accuracy.rs`) for half the load evaluations.
+    /// the two-stage methods; at 1 ms the inflow modes are resolved (h|λ_max| = 0.13 in hover and
+    /// 0.17 at 20 m/s on the Dragon 50), so the second order moves the outputs by ≤ 7e-5 of their
+    /// size against RK4 (`examples/bench_step_accuracy.rs`) for half the load evaluations.
     fn substep(&mut self, op: &mut OperatingPoint, h: f64) -> Result<(), SimulationError> {
         let heave = self.options.heave_dynamics;
         let len = self.integrated_len();
