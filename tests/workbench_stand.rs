@@ -217,13 +217,13 @@ fn stand_data_in_text_diagnose_report_and_a_bad_unit() {
     assert!(out.contains("thrust_coefficient error: mean +25."), "{out}");
     assert!(out.contains("where it fails: thrust_coefficient"), "{out}");
 
-    // diagnose reads flight data only, and says so instead of "column mass is missing".
-    let (_, err, ok) = rotorfmu(&["diagnose", "--aircraft", &aircraft, "--data", &data]);
-    assert!(!ok);
+    // diagnose and the HTML report read stand data too (tests/workbench_stand_diagnose.rs has
+    // the diagnosis itself): text out, a page with one measured-vs-predicted plot per quantity.
+    let (out, err, ok) = rotorfmu(&["diagnose", "--aircraft", &aircraft, "--data", &data]);
+    assert!(ok, "{err}");
     assert!(
-        err.contains("caradonna_tung_hover.csv: test-stand measurements")
-            && err.contains("`rotorfmu compare` reads stand data"),
-        "{err}"
+        out.contains("base model: tip_loss (13 points") && out.contains("missing effect: "),
+        "{out}"
     );
     let report = std::env::temp_dir().join(format!("rotorfmu-stand-{}", std::process::id()));
     let (_, err, ok) = rotorfmu(&[
@@ -235,11 +235,13 @@ fn stand_data_in_text_diagnose_report_and_a_bad_unit() {
         "--report",
         report.to_str().unwrap(),
     ]);
+    assert!(ok, "{err}");
+    let html = std::fs::read_to_string(report.join("index.html")).unwrap();
     assert!(
-        !ok && err.contains("--report draws flight data only"),
-        "{err}"
+        html.contains("measured vs predicted thrust_coefficient") && html.contains("<svg"),
+        "{html}"
     );
-    assert!(!report.exists(), "nothing is written");
+    let _ = std::fs::remove_dir_all(&report);
 
     // Flight data without power still says which column is missing.
     let bad = std::env::temp_dir().join(format!("rotorfmu-stand-{}.csv", std::process::id()));

@@ -8,6 +8,9 @@ use rotorfmu::workbench::measurements::{
     ErrorKind, LoadOptions, MeasurementKind, MeasurementSet, Quantity, load_measurements,
 };
 use rotorfmu::workbench::report::Stage;
+use rotorfmu::workbench::spanwise::{
+    SpanwiseComparison, compare_spanwise, is_spanwise_header, load_spanwise,
+};
 use rotorfmu::workbench::stand::{STAND_QUANTITIES, Setting, StandComparison, compare_stand};
 use serde_json::json;
 use std::path::{Path, PathBuf};
@@ -69,7 +72,7 @@ fn load_any(path: &Path, group: &[String]) -> Result<MeasurementSet, CliError> {
 }
 
 /// The file with no column required (its kind decides what is needed).
-fn load_as_written(path: &Path, group: &[String]) -> Result<MeasurementSet, CliError> {
+pub fn load_as_written(path: &Path, group: &[String]) -> Result<MeasurementSet, CliError> {
     let options = LoadOptions {
         required: Vec::new(),
         grouping_columns: group.to_vec(),
@@ -122,6 +125,9 @@ pub fn loader_sentences(set: &MeasurementSet) -> Vec<String> {
 
 pub fn run(args: &CompareArgs, overrides: &Overrides) -> Result<(), CliError> {
     let model = overrides.model(load_aircraft(&args.aircraft)?)?;
+    if is_spanwise_file(&args.data) {
+        return run_spanwise(args, &model);
+    }
     let set = load_any(&args.data, &args.group)?;
     if set.kind == MeasurementKind::Stand {
         return run_stand(args, &model, &set);
@@ -167,19 +173,112 @@ pub fn run(args: &CompareArgs, overrides: &Overrides) -> Result<(), CliError> {
     Ok(())
 }
 
+/// Whether a file's header is that of spanwise stations (an `r/R` column).
+pub fn is_spanwise_file(path: &Path) -> bool {
+    std::fs::read_to_string(path).is_ok_and(|text| {
+        text.lines()
+            .find(|l| !l.trim().is_empty())
+            .is_some_and(is_spanwise_header)
+    })
+}
+
+/// `compare` on spanwise stations: measured against BEMT c_l along r/R, per run.
+fn run_spanwise(args: &CompareArgs, model: &rotorfmu::model::Rotorcraft) -> Result<(), CliError> {
+    let set = load_spanwise(&args.data).map_err(CliError)?;
+    let comparison = compare_spanwise(model, &set).map_err(CliError)?;
+    if let Some(dir) = &args.report {
+        let html = rotorfmu::workbench::report::render_stand(
+            "rotorfmu compare",
+            &set.file,
+            &[],
+            &[(model_label(model), comparison.clone())],
+            None,
+        );
+        let path = super::report::write_html(dir, &html)?;
+        errln!("report written to {}", path.display());
+    }
+    if args.json {
+        let value = json!({
+            "aircraft": model.aircraft().name,
+            "effects": model.effects().enabled_names(),
+            "data": set.file,
+            "kind": "spanwise",
+            "comparison": { "section_lift_coefficient": comparison },
+        });
+        outln!("{}", serde_json::to_string_pretty(&value)?);
+        return Ok(());
+    }
+    outln!(
+        "{} against {} ({} stations in {} runs, spanwise c_l by BEMT), effects: {}",
+        model.aircraft().name,
+        set.file,
+        comparison.count,
+        comparison.runs.len(),
+        effect_list(&model.effects().enabled_names())
+    );
+    print_spanwise(&comparison);
+    Ok(())
+}
+
+/// "Caradonna-Tung model rotor (tip_loss)".
+pub fn model_label(model: &rotorfmu::model::Rotorcraft) -> String {
+    let effects = model.effects().enabled_names();
+    if effects.is_empty() {
+        format!("{} (no effects)", model.aircraft().name)
+    } else {
+        format!("{} ({})", model.aircraft().name, effects.join(", "))
+    }
+}
+
+/// The spanwise comparison as text (shared with `diagnose`).
+pub fn print_spanwise(c: &SpanwiseComparison) {
+    for run in &c.runs {
+        outln!();
+        outln!("run {} (collective {:.2}°):", run.run, run.collective_deg);
+        outln!(" line |  r/R  | c_l meas | c_l pred |  error");
+        for p in &run.points {
+            outln!(
+                " {:4} | {:5.3} | {:8.4} | {:8.4} | {:+7.4}",
+                p.line,
+                p.r,
+                p.measured,
+                p.predicted,
+                p.error
+            );
+        }
+        outln!(
+            "run {}: c_l RMS error {:.4}, mean {:+.4}",
+            run.run,
+            run.rms,
+            run.mean
+        );
+    }
+    outln!(
+        "section_lift_coefficient error: RMS {:.4}, mean {:+.4} ({} stations)",
+        c.rms,
+        c.mean,
+        c.count
+    );
+}
+
 /// `compare` on test-stand data: every measured quantity at the measured controls.
 fn run_stand(
     args: &CompareArgs,
     model: &rotorfmu::model::Rotorcraft,
     set: &MeasurementSet,
 ) -> Result<(), CliError> {
-    if args.report.is_some() {
-        return Err(CliError(format!(
-            "{}: --report draws flight data only; stand data is reported as text or --json",
-            set.file
-        )));
-    }
     let comparison = compare_stand(model, set);
+    if let Some(dir) = &args.report {
+        let html = rotorfmu::workbench::report::render_stand(
+            "rotorfmu compare",
+            &set.file,
+            &[(model_label(model), comparison.clone())],
+            &[],
+            None,
+        );
+        let path = super::report::write_html(dir, &html)?;
+        errln!("report written to {}", path.display());
+    }
     if comparison.quantities.is_empty() && comparison.failed.is_empty() {
         return Err(CliError(format!(
             "{}: nothing to compare: no point measures a positive thrust, torque or power at a \

@@ -1,14 +1,22 @@
 //! `rotorfmu diagnose`: rank the catalog effects not yet in the model by how much of the
 //! measured-minus-predicted residual each explains once fitted; `--apply` writes the winner in.
 
-use super::compare::{load_data, loader_sentences};
+use super::compare::{
+    is_spanwise_file, load_as_written, load_data, loader_sentences, model_label, print_spanwise,
+    require_points,
+};
 use super::synth::parse_fraction;
 use super::{CliError, Overrides, load_aircraft};
 use clap::Args;
+use rotorfmu::model::Rotorcraft;
 use rotorfmu::workbench::diagnose::{
     DiagnoseOptions, Diagnosis, MeasurementNoise, Tolerance, diagnose_sequence,
 };
+use rotorfmu::workbench::measurements::MeasurementKind;
 use rotorfmu::workbench::report::Stage;
+use rotorfmu::workbench::spanwise::{compare_spanwise, load_spanwise};
+use rotorfmu::workbench::stand::compare_stand;
+use rotorfmu::workbench::stand_diagnose::{StandDiagnosis, StandNoise, diagnose_stand};
 use rotorfmu::workbench::stats::NoiseScale;
 use serde_json::json;
 use std::io::IsTerminal;
@@ -56,12 +64,27 @@ pub struct DiagnoseArgs {
     /// Print one JSON object instead of text.
     #[arg(long)]
     pub json: bool,
+    /// Test-stand data: spanwise c_l stations (`r/R`, `section_lift_coefficient` or `cl`, a run
+    /// id) fitted together with the loads in --data.
+    #[arg(long)]
+    pub spanwise: Option<PathBuf>,
+    /// Test-stand data: one standard deviation per measured quantity, e.g.
+    /// `thrust_coefficient=2%,power_coefficient_at_thrust=1%,section_lift_coefficient=0.02`
+    /// (`all=` for every load; default 2 % of each load, 0.02 in c_l).
+    #[arg(long)]
+    pub noise: Option<String>,
     #[command(flatten)]
     pub model: Overrides,
 }
 
 pub fn run(args: &DiagnoseArgs, overrides: &Overrides) -> Result<(), CliError> {
     let model = overrides.model(load_aircraft(&args.aircraft)?)?;
+    if args.spanwise.is_some()
+        || is_spanwise_file(&args.data)
+        || load_as_written(&args.data, &args.group).is_ok_and(|s| s.kind == MeasurementKind::Stand)
+    {
+        return run_stand(args, &model);
+    }
     let set = load_data(&args.data, &args.group)?;
     let options = DiagnoseOptions {
         noise: MeasurementNoise {
@@ -373,6 +396,264 @@ fn print_diagnosis(d: &Diagnosis) {
                 r.separation_sigma
             );
         }
+    }
+    outln!();
+    outln!("{}", d.verdict_sentence);
+}
+
+/// `diagnose` on test-stand data: every measured quantity (and spanwise c_l) in one fit, each row
+/// weighted by its noise, every candidate checked on held-out runs.
+fn run_stand(args: &DiagnoseArgs, model: &Rotorcraft) -> Result<(), CliError> {
+    let data_is_spanwise = is_spanwise_file(&args.data);
+    let set = if data_is_spanwise {
+        None
+    } else {
+        let set = load_as_written(&args.data, &args.group)?;
+        require_points(&set)?;
+        if set.kind != MeasurementKind::Stand {
+            return Err(CliError(format!(
+                "{}: --spanwise goes with test-stand loads (thrust, torque or their coefficients), \
+                 not flight data",
+                set.file
+            )));
+        }
+        Some(set)
+    };
+    let spanwise_path = if data_is_spanwise {
+        Some(args.data.clone())
+    } else {
+        args.spanwise.clone()
+    };
+    let spanwise = match &spanwise_path {
+        Some(path) => Some(load_spanwise(path).map_err(CliError)?),
+        None => None,
+    };
+    let noise = StandNoise::parse(args.noise.as_deref().unwrap_or(""))
+        .map_err(|e| CliError(format!("--noise: {e}")))?;
+    if args.rounds > 1 {
+        errln!(
+            "note: on stand data diagnose runs one round (--rounds {} ignored)",
+            args.rounds
+        );
+    }
+    let show_progress = std::io::stderr().is_terminal();
+    let mut progress = |done: usize, total: usize| {
+        if show_progress {
+            err!("\rdiagnose (stand) {done}/{total} candidates");
+            if done == total {
+                errln!();
+            }
+        }
+    };
+    let diagnosis = diagnose_stand(
+        model,
+        set.as_ref(),
+        spanwise.as_ref(),
+        &noise,
+        &args.only,
+        &mut progress,
+    )
+    .map_err(CliError)?;
+    let fitted = match diagnosis.winner().and_then(|w| w.effects.clone()) {
+        Some(effects) => Some(
+            Rotorcraft::with_effects(model.aircraft().clone(), effects, model.inflow_choice())
+                .map_err(|e| CliError(e.to_string()))?,
+        ),
+        None => None,
+    };
+    let models: Vec<&Rotorcraft> = std::iter::once(model).chain(fitted.as_ref()).collect();
+    let labels: Vec<String> = models
+        .iter()
+        .enumerate()
+        .map(|(i, m)| {
+            if i == 0 {
+                format!("baseline: {}", model_label(m))
+            } else {
+                format!("+ {}", diagnosis.verdict_label.clone().unwrap_or_default())
+            }
+        })
+        .collect();
+    let stand_stages: Vec<(String, rotorfmu::workbench::stand::StandComparison)> = match &set {
+        Some(set) => models
+            .iter()
+            .zip(&labels)
+            .map(|(m, l)| (l.clone(), compare_stand(m, set)))
+            .collect(),
+        None => Vec::new(),
+    };
+    let spanwise_stages = match &spanwise {
+        Some(s) => models
+            .iter()
+            .zip(&labels)
+            .map(|(m, l)| compare_spanwise(m, s).map(|c| (l.clone(), c)))
+            .collect::<Result<Vec<_>, _>>()
+            .map_err(CliError)?,
+        None => Vec::new(),
+    };
+    let applied = match (
+        &args.apply,
+        diagnosis.winner().and_then(|w| w.effects.as_ref()),
+    ) {
+        (Some(path), Some(effects)) => {
+            let written = super::apply::write_applied(&args.aircraft, effects, path)?;
+            Some((path.display().to_string(), written))
+        }
+        _ => None,
+    };
+    let data_file = set
+        .as_ref()
+        .map(|s| s.file.clone())
+        .or(spanwise.as_ref().map(|s| s.file.clone()))
+        .unwrap_or_default();
+    if let Some(dir) = &args.report {
+        let html = rotorfmu::workbench::report::render_stand(
+            "rotorfmu diagnose",
+            &data_file,
+            &stand_stages,
+            &spanwise_stages,
+            Some(&diagnosis),
+        );
+        let path = super::report::write_html(dir, &html)?;
+        errln!("report written to {}", path.display());
+    }
+    if args.json {
+        let stages: Vec<serde_json::Value> = labels
+            .iter()
+            .enumerate()
+            .map(|(i, l)| {
+                json!({
+                    "model": l,
+                    "comparison": stand_stages.get(i).map(|s| &s.1),
+                    "spanwise": spanwise_stages.get(i).map(|s| &s.1),
+                })
+            })
+            .collect();
+        let value = json!({
+            "aircraft": model.aircraft().name,
+            "data": data_file,
+            "spanwise": spanwise.as_ref().map(|s| &s.file),
+            "kind": "stand",
+            "diagnosis": diagnosis,
+            "verdict_label": diagnosis.verdict_label,
+            "verdict_sentence": diagnosis.verdict_sentence,
+            "sequence": stages,
+            "applied_to": applied.as_ref().map(|(p, _)| p),
+            "written": applied.as_ref().map(|(_, w)| w),
+        });
+        outln!("{}", serde_json::to_string_pretty(&value)?);
+        return Ok(());
+    }
+    if let Some(set) = &set {
+        for line in loader_sentences(set) {
+            outln!("note: {line}");
+        }
+    }
+    print_stand_diagnosis(&diagnosis);
+    for (label, c) in &stand_stages {
+        outln!("\n{label}:");
+        for (key, q) in &c.quantities {
+            outln!(
+                "  {key:<30} mean {:+7.2} %, RMS {:6.2} % ({} points)",
+                q.errors.percent.mean,
+                q.errors.percent.rms,
+                q.lines.len()
+            );
+        }
+    }
+    for (label, c) in &spanwise_stages {
+        outln!("\n{label}, spanwise:");
+        print_spanwise(c);
+    }
+    match (&args.apply, applied) {
+        (_, Some((path, written))) => {
+            outln!("\nwrote {path}, changed from the input file:");
+            for setting in written {
+                outln!("  {setting}");
+            }
+        }
+        (Some(path), None) => outln!("\n{} not written: no effect named", path.display()),
+        _ => {}
+    }
+    Ok(())
+}
+
+fn print_stand_diagnosis(d: &StandDiagnosis) {
+    outln!(
+        "base model: {} ({} points, {} spanwise stations, {} residual rows)",
+        if d.base_effects.is_empty() {
+            "no effects".to_string()
+        } else {
+            d.base_effects.join(", ")
+        },
+        d.points,
+        d.spanwise_rows,
+        d.rows
+    );
+    for q in &d.before {
+        outln!(
+            "  {:<30} mean {:+.4}, mean |e| {:.4}, RMS {:.4} {} ({} rows)",
+            q.quantity,
+            q.mean,
+            q.mean_abs,
+            q.rms,
+            q.unit,
+            q.count
+        );
+    }
+    outln!();
+    outln!(
+        " # | candidate                          | eligible | Holm p   | weighted SS         | parameters"
+    );
+    for (i, c) in d.ranking.iter().enumerate() {
+        let params: Vec<String> = c
+            .parameters
+            .iter()
+            .map(|p| {
+                let interval = p
+                    .interval
+                    .map_or(String::new(), |[lo, hi]| format!(" [{lo:.4}, {hi:.4}]"));
+                format!(
+                    "{} {:.4}{interval} in [{}, {}]{}",
+                    p.name,
+                    p.value,
+                    p.bounds[0],
+                    p.bounds[1],
+                    if p.at_bound { " AT BOUND" } else { "" }
+                )
+            })
+            .collect();
+        outln!(
+            "{:2} | {:<34} | {:<8} | {:8.2e} | {:8.1} → {:8.1} | {}",
+            i + 1,
+            c.label,
+            if c.eligible { "yes" } else { "no" },
+            c.holm_p_value,
+            c.weighted_ss_before,
+            c.weighted_ss_after,
+            params.join(", ")
+        );
+        if let Some(h) = &c.held_out {
+            for (a, b) in h.after.iter().zip(&h.before) {
+                outln!(
+                    "   | held out by {} ({} folds): {} mean |e| {:.4} → {:.4} {}",
+                    h.grouping,
+                    h.folds.len(),
+                    a.quantity,
+                    b.mean_abs,
+                    a.mean_abs,
+                    a.unit
+                );
+            }
+        }
+    }
+    for n in &d.not_applicable {
+        outln!("  not applicable: {} — {}", n.label, n.reason);
+    }
+    if !d.excluded_lines.is_empty() {
+        outln!(
+            "  lines the base model could not predict (left out): {:?}",
+            d.excluded_lines
+        );
     }
     outln!();
     outln!("{}", d.verdict_sentence);

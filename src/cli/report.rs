@@ -19,6 +19,16 @@ pub fn write_report(
     Ok(path)
 }
 
+/// Write an already rendered page to `DIR/index.html`; returns its path.
+pub fn write_html(dir: &Path, html: &str) -> Result<PathBuf, CliError> {
+    std::fs::create_dir_all(dir)
+        .map_err(|e| CliError(format!("{}: cannot create: {e}", dir.display())))?;
+    let path = dir.join("index.html");
+    std::fs::write(&path, html)
+        .map_err(|e| CliError(format!("{}: cannot write: {e}", path.display())))?;
+    Ok(path)
+}
+
 /// The workbench half of `rotorfmu demo`: on embedded data, find the missing effect, add it,
 /// watch the error fall; print the error-falls tables and write `build/report/`.
 pub fn demo_story(overrides: &super::Overrides) -> Result<(), CliError> {

@@ -245,7 +245,7 @@ impl ModelBase {
     }
 
     /// These effects with the given parameters set (and switched on); errors are bound violations.
-    fn with_values(
+    pub(crate) fn with_values(
         &self,
         free: &[ParameterRef],
         values: &[f64],
@@ -261,7 +261,7 @@ impl ModelBase {
         Ok(effects)
     }
 
-    fn build(&self, effects: EffectSet) -> Result<Rotorcraft, String> {
+    pub(crate) fn build(&self, effects: EffectSet) -> Result<Rotorcraft, String> {
         Rotorcraft::with_effects(self.aircraft.clone(), effects, self.inflow)
             .map_err(|e| e.to_string())
     }
@@ -731,7 +731,11 @@ fn fitted(problem: &ModelFit, report: &FitReport) -> Vec<FittedParameter> {
 }
 
 /// Why an effect cannot act on this aircraft and data, before any trim.
-fn structural_reason(effect: &str, aircraft: &Aircraft, points: &[TestPoint]) -> Option<String> {
+pub(crate) fn structural_reason(
+    effect: &str,
+    aircraft: &Aircraft,
+    points: &[TestPoint],
+) -> Option<String> {
     match effect {
         "rotor_interference" if aircraft.rotors.len() < 2 => {
             Some("one lifting rotor: there is no second rotor to interfere with".into())
@@ -793,7 +797,7 @@ pub fn form_label(effect: &dyn Effect, variant: &str) -> String {
 }
 
 /// The forms of an effect diagnose tries: (variant, label), one `("", name)` for a single form.
-fn candidate_forms(effect: &dyn Effect) -> Vec<(String, String)> {
+pub(crate) fn candidate_forms(effect: &dyn Effect) -> Vec<(String, String)> {
     let forms = effect.diagnosed_variants();
     if forms.is_empty() {
         return vec![(String::new(), effect.name().to_string())];

@@ -557,3 +557,226 @@ fn error_falls(stages: &[Stage]) -> String {
     s.push_str("</table>\n");
     s
 }
+
+// ---------------------------------------------------------------------------------------------
+// Test-stand pages: every measured quantity, the spanwise loading, the stand diagnosis
+// ---------------------------------------------------------------------------------------------
+
+/// Colours of the model stages on one plot (baseline first).
+const STAGE_COLOURS: [&str; 4] = ["#c0392b", "#1f5fa8", "#27ae60", "#8e44ad"];
+
+/// Render a test-stand page: per model stage, each measured quantity's errors and its measured
+/// against predicted plot; the spanwise c_l along r/R of every run with each stage's prediction;
+/// and the stand diagnosis (candidates, fitted parameters, held-out check) when there is one.
+pub fn render_stand(
+    title: &str,
+    data_file: &str,
+    stages: &[(String, crate::workbench::stand::StandComparison)],
+    spanwise: &[(String, crate::workbench::spanwise::SpanwiseComparison)],
+    diagnosis: Option<&crate::workbench::stand_diagnose::StandDiagnosis>,
+) -> String {
+    let mut html = String::new();
+    let _ = write!(
+        html,
+        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>{}</title>\n<style>{STYLE}</style></head><body>\n<h1>{}</h1>\n<p>Data: <code>{}</code></p>\n",
+        escape(title),
+        escape(title),
+        escape(data_file)
+    );
+    if let Some(d) = diagnosis {
+        let _ = write!(
+            html,
+            "<h2>Diagnosis</h2>\n<p class=\"sentence\">{}</p>\n",
+            escape(&d.verdict_sentence)
+        );
+        html.push_str(&stand_candidates(d));
+    }
+    for (i, (label, c)) in stages.iter().enumerate() {
+        let _ = write!(html, "<h2>{}. {}</h2>\n", i + 1, escape(label));
+        html.push_str("<table><tr><th>quantity</th><th>points</th><th>mean %</th><th>RMS %</th><th>where it fails</th></tr>\n");
+        for (key, q) in &c.quantities {
+            let _ = writeln!(
+                html,
+                "<tr><td class=\"name\">{}</td><td>{}</td><td>{:+.2}</td><td>{:.2}</td><td class=\"name\">{}</td></tr>",
+                escape(key),
+                q.lines.len(),
+                q.errors.percent.mean,
+                q.errors.percent.rms,
+                escape(&q.where_it_fails)
+            );
+        }
+        html.push_str("</table>\n<div class=\"row\">");
+        for (key, _) in &c.quantities {
+            html.push_str(&stand_measured_vs_predicted(c, key));
+        }
+        html.push_str("</div>\n");
+    }
+    if let Some((_, first)) = spanwise.first() {
+        html.push_str("<h2>Spanwise loading: section lift coefficient along r/R</h2>\n<table><tr><th>model</th><th>run</th><th>collective [deg]</th><th>c_l RMS error</th><th>mean</th></tr>\n");
+        for (label, c) in spanwise {
+            for run in &c.runs {
+                let _ = writeln!(
+                    html,
+                    "<tr><td class=\"name\">{}</td><td>{}</td><td>{:.2}</td><td>{:.4}</td><td>{:+.4}</td></tr>",
+                    escape(label),
+                    escape(&run.run),
+                    run.collective_deg,
+                    run.rms,
+                    run.mean
+                );
+            }
+        }
+        html.push_str("</table>\n<div class=\"row\">");
+        for run in &first.runs {
+            html.push_str(&spanwise_plot(&run.run, spanwise));
+        }
+        html.push_str("</div>\n");
+    }
+    html.push_str("</body></html>\n");
+    html
+}
+
+/// Measured against predicted values of one stand quantity.
+fn stand_measured_vs_predicted(c: &crate::workbench::stand::StandComparison, key: &str) -> String {
+    let pairs: Vec<(f64, f64)> = c
+        .points
+        .iter()
+        .filter_map(|p| p.values.get(key).map(|v| (v.measured, v.predicted)))
+        .collect();
+    let all: Vec<f64> = pairs.iter().flat_map(|(a, b)| [*a, *b]).collect();
+    let axes = Axes::fit(&all, &all);
+    let mut s = frame(
+        &axes,
+        &format!("measured vs predicted {key}"),
+        "measured",
+        "predicted",
+    );
+    let (lo, hi) = (axes.x.0.max(axes.y.0), axes.x.1.min(axes.y.1));
+    let _ = write!(
+        s,
+        "<line x1=\"{:.1}\" y1=\"{:.1}\" x2=\"{:.1}\" y2=\"{:.1}\" stroke=\"#2a2\" stroke-dasharray=\"4 3\"/>",
+        axes.px(lo),
+        axes.py(lo),
+        axes.px(hi),
+        axes.py(hi)
+    );
+    for (m, p) in pairs {
+        s.push_str(&dot(&axes, m, p, "#1f5fa8"));
+    }
+    s.push_str("</svg>");
+    s
+}
+
+/// One run: measured c_l (black dots) and each stage's prediction (a line per stage) along r/R.
+fn spanwise_plot(
+    run: &str,
+    stages: &[(String, crate::workbench::spanwise::SpanwiseComparison)],
+) -> String {
+    let runs: Vec<(&String, &crate::workbench::spanwise::SpanwiseRun)> = stages
+        .iter()
+        .filter_map(|(label, c)| c.run(run).map(|r| (label, r)))
+        .collect();
+    let xs: Vec<f64> = runs
+        .iter()
+        .flat_map(|(_, r)| r.points.iter().map(|p| p.r))
+        .chain([0.4, 1.0])
+        .collect();
+    let ys: Vec<f64> = runs
+        .iter()
+        .flat_map(|(_, r)| r.points.iter().flat_map(|p| [p.measured, p.predicted]))
+        .chain([0.0])
+        .collect();
+    let axes = Axes::fit(&xs, &ys);
+    let collective = runs.first().map_or(0.0, |(_, r)| r.collective_deg);
+    let mut s = frame(
+        &axes,
+        &format!("run {run} ({collective:.1}°): c_l along r/R"),
+        "r/R",
+        "section c_l",
+    );
+    for (k, (label, r)) in runs.iter().enumerate() {
+        let colour = STAGE_COLOURS[k % STAGE_COLOURS.len()];
+        let path: Vec<String> = r
+            .points
+            .iter()
+            .map(|p| format!("{:.1},{:.1}", axes.px(p.r), axes.py(p.predicted)))
+            .collect();
+        let _ = write!(
+            s,
+            "<polyline points=\"{}\" fill=\"none\" stroke=\"{colour}\" stroke-width=\"1.5\"/><text x=\"{:.1}\" y=\"{:.1}\" fill=\"{colour}\">{} (RMS {:.3})</text>",
+            path.join(" "),
+            MARGIN.0 + 6.0,
+            MARGIN.2 + 14.0 + 13.0 * k as f64,
+            escape(label),
+            r.rms
+        );
+    }
+    if let Some((_, r)) = runs.first() {
+        for p in &r.points {
+            s.push_str(&dot(&axes, p.r, p.measured, "#000"));
+        }
+    }
+    s.push_str("</svg>");
+    s
+}
+
+/// The stand candidates: fit, parameters against their bounds, held-out errors.
+fn stand_candidates(d: &crate::workbench::stand_diagnose::StandDiagnosis) -> String {
+    let mut s = String::from(
+        "<table><tr><th>#</th><th>candidate</th><th>eligible</th><th>Holm p</th><th>weighted SS</th><th>parameters [95 % interval] (bounds)</th><th>held out: mean |error| before → after</th></tr>\n",
+    );
+    for (i, c) in d.ranking.iter().enumerate() {
+        let params: Vec<String> = c
+            .parameters
+            .iter()
+            .map(|p| {
+                let interval = p
+                    .interval
+                    .map_or(String::new(), |[lo, hi]| format!(" [{lo:.3}, {hi:.3}]"));
+                format!(
+                    "{} = {:.4}{interval} ({}…{}){}",
+                    p.name,
+                    p.value,
+                    p.bounds[0],
+                    p.bounds[1],
+                    if p.at_bound { " AT BOUND" } else { "" }
+                )
+            })
+            .collect();
+        let held = c.held_out.as_ref().map_or("-".to_string(), |h| {
+            h.after
+                .iter()
+                .zip(&h.before)
+                .map(|(a, b)| {
+                    format!(
+                        "{}: {:.3} → {:.3} {}",
+                        a.quantity, b.mean_abs, a.mean_abs, a.unit
+                    )
+                })
+                .collect::<Vec<_>>()
+                .join("; ")
+        });
+        let _ = writeln!(
+            s,
+            "<tr><td>{}</td><td class=\"name\">{}</td><td>{}</td><td>{:.2e}</td><td>{:.1} → {:.1}</td><td class=\"name\">{}</td><td class=\"name\">{}</td></tr>",
+            i + 1,
+            escape(&c.label),
+            if c.eligible { "yes" } else { "no" },
+            c.holm_p_value,
+            c.weighted_ss_before,
+            c.weighted_ss_after,
+            escape(&params.join(", ")),
+            escape(&held)
+        );
+    }
+    s.push_str("</table>\n");
+    for n in &d.not_applicable {
+        let _ = writeln!(
+            s,
+            "<p>not applicable: {} — {}</p>",
+            escape(&n.label),
+            escape(&n.reason)
+        );
+    }
+    s
+}

@@ -139,6 +139,30 @@ pub const STAND_QUANTITIES: [StandQuantity; 12] = [
 ];
 
 impl StandQuantity {
+    /// The measured value of this quantity at a point, if the point measures it.
+    pub fn measured_at(&self, point: &TestPoint) -> Option<f64> {
+        (self.measured)(point)
+    }
+
+    /// The model's value of this quantity from the totals of its setting.
+    pub fn predicted_from(&self, totals: &RotorTotals) -> f64 {
+        (self.predicted)(totals)
+    }
+
+    /// The totals of a prediction this quantity reads (at the collective or at the thrust).
+    pub fn totals_of<'a>(&self, prediction: &'a StandPrediction) -> Option<&'a RotorTotals> {
+        match self.setting {
+            Setting::Collective => prediction.at_collective.as_ref(),
+            Setting::Thrust => prediction.at_thrust.as_ref(),
+        }
+    }
+
+    /// A figure of merit is computed from C_T and C_P, not measured on its own: it is reported,
+    /// but not fitted beside them (it would count the same measurements twice).
+    pub fn is_derived(&self) -> bool {
+        self.key.starts_with("figure_of_merit")
+    }
+
     /// "C_T at the measured collective and rotor speed", for people.
     pub fn description(&self) -> String {
         let what = match self.key.trim_end_matches("_at_thrust") {
@@ -436,7 +460,7 @@ impl Serialize for StandComparison {
 }
 
 /// Effects of an aircraft in flight that a rotor on a stand does not have.
-const NOT_ON_A_STAND: [(&str, &str); 3] = [
+pub(crate) const NOT_ON_A_STAND: [(&str, &str); 3] = [
     ("tail_rotor", "a stand has no tail rotor"),
     ("download", "a stand has no fuselage under the rotor"),
     (
