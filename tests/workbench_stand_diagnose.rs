@@ -261,10 +261,30 @@ fn harrington_single_rotors_need_nothing_and_rotor_2_coax_weakens_its_coupling()
     ]);
     // Measured: k 0.64 [0.40, 0.88], held-out (by tip speed) C_P mean |error| 7.9 → 6.7 %: better,
     // and still outside the digitising scatter (about 1 % in C_P).
-    let winner = &v["diagnosis"]["ranking"][0];
-    assert_eq!(winner["label"], "rotor_interference (refit)", "{v:#}");
-    let k = winner["parameters"][0]["value"].as_f64().unwrap();
+    // The coupling k and κ act on the coax's power alike (both scale the induced power at equal
+    // torque): the data cannot tell them apart, and the diagnosis says so.
+    let ranking = v["diagnosis"]["ranking"].as_array().unwrap();
+    let winner = &ranking[0];
+    let coupling = ranking
+        .iter()
+        .find(|c| c["label"] == "rotor_interference (refit)")
+        .unwrap();
+    assert!(coupling["eligible"] == true, "{coupling}");
+    let k = coupling["parameters"][0]["value"].as_f64().unwrap();
     assert!(k > 0.3 && k < 0.9, "{k}");
+    let twins = winner["not_separable_from"].as_array().unwrap();
+    assert!(
+        twins
+            .iter()
+            .any(|t| t == "rotor_interference (refit)" || t == "induced_power_factor (refit)"),
+        "{winner}"
+    );
+    assert!(
+        v["verdict_sentence"]
+            .as_str()
+            .unwrap()
+            .contains("cannot tell it from")
+    );
     let held = &winner["held_out"];
     assert_eq!(held["grouping"], "rotor_speed");
     let b = held["before"][0]["mean_abs"].as_f64().unwrap();

@@ -413,6 +413,9 @@ pub struct StandCandidate {
     pub inside_bounds: bool,
     /// Significant (Holm), improves held out, inside bounds: the verdict may name it.
     pub eligible: bool,
+    /// Other eligible candidates whose AICc lies within 2 of this one's (Burnham & Anderson,
+    /// 2002, §2.6): the data cannot tell them apart.
+    pub not_separable_from: Vec<String>,
     #[serde(skip)]
     pub effects: Option<EffectSet>,
 }
@@ -814,6 +817,7 @@ pub fn diagnose_stand(
             held_out,
             inside_bounds,
             eligible: false,
+            not_separable_from: Vec::new(),
         });
     }
     progress(total, total);
@@ -838,6 +842,21 @@ pub fn diagnose_stand(
         c.aicc_after.unwrap_or(c.weighted_ss_after) + penalty
     };
     results.sort_by(|a, b| b.eligible.cmp(&a.eligible).then(key(a).total_cmp(&key(b))));
+    let fits: Vec<(String, bool, Option<f64>)> = results
+        .iter()
+        .map(|c| (c.label.clone(), c.eligible, c.aicc_after))
+        .collect();
+    for c in results.iter_mut().filter(|c| c.eligible) {
+        c.not_separable_from = fits
+            .iter()
+            .filter(|(label, eligible, a)| {
+                *eligible
+                    && *label != c.label
+                    && matches!((a, c.aicc_after), (Some(a), Some(b)) if (a - b).abs() <= 2.0)
+            })
+            .map(|f| f.0.clone())
+            .collect();
+    }
     let winner = results.first().filter(|c| c.eligible);
     let verdict_label = winner.map(|c| c.label.clone());
     let verdict_sentence = match winner {
@@ -864,8 +883,16 @@ pub fn diagnose_stand(
                     .collect();
                 format!("; held out by {}: {}", h.grouping, parts.join(", "))
             });
+            let twins = if w.not_separable_from.is_empty() {
+                String::new()
+            } else {
+                format!(
+                    "; the data cannot tell it from {} (AICc within 2)",
+                    w.not_separable_from.join(", ")
+                )
+            };
             format!(
-                "missing effect: {} ({}), {}; weighted SS {:.1} → {:.1} (Holm p {:.2e}){held}",
+                "missing effect: {} ({}), {}; weighted SS {:.1} → {:.1} (Holm p {:.2e}){held}{twins}",
                 w.label,
                 w.reference,
                 params.join(", "),
