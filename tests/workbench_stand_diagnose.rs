@@ -291,3 +291,48 @@ fn harrington_single_rotors_need_nothing_and_rotor_2_coax_weakens_its_coupling()
     let a = held["after"][0]["mean_abs"].as_f64().unwrap();
     assert!(a < b && a > 3.0, "{b} → {a}");
 }
+
+#[test]
+fn castles_gray_one_rotor_of_the_shared_file_compares_and_diagnoses() {
+    let data = format!("{DATA}castles_gray_hover.csv");
+    let text = std::fs::read_to_string(&data).unwrap();
+    // Rows of the tapered rotor with a positive C_T, straight from the file.
+    let measured: Vec<f64> = text
+        .lines()
+        .skip(1)
+        .filter(|l| l.starts_with("6ft_tapered_3to1,"))
+        .filter_map(|l| l.split(',').nth(5).and_then(|c| c.parse::<f64>().ok()))
+        .filter(|ct| *ct > 0.0)
+        .collect();
+    let aircraft = format!("{AIRCRAFT}castles_gray_6ft_tapered.toml");
+    let args = [
+        "--aircraft",
+        &aircraft,
+        "--data",
+        &data,
+        "--where",
+        "rotor=6ft_tapered_3to1",
+        "--json",
+    ];
+    let c = json(&[&["compare"][..], &args].concat());
+    let ct = &c["comparison"]["thrust_coefficient"];
+    assert_eq!(ct["lines"].as_array().unwrap().len(), measured.len());
+    assert!(ct["percent"]["mean"].as_f64().unwrap().abs() < 5.0, "{ct}");
+    let d = json(&[&["diagnose"][..], &args, &["--noise", "all=7%"]].concat());
+    // Within its repeat scatter (6.9 % RMS): nothing is named.
+    assert!(d["verdict_label"].is_null(), "{}", d["verdict_sentence"]);
+
+    let (_, err, ok) = rotorfmu(&[
+        "compare",
+        "--aircraft",
+        &aircraft,
+        "--data",
+        &data,
+        "--where",
+        "rotor=8ft",
+    ]);
+    assert!(
+        !ok && err.contains("no row has rotor = 8ft") && err.contains("6ft_tapered_3to1"),
+        "{err}"
+    );
+}

@@ -30,6 +30,10 @@ pub struct CompareArgs {
     /// Print one JSON object instead of text.
     #[arg(long)]
     pub json: bool,
+    /// Test-stand data: use only the rows whose text column reads this value, e.g.
+    /// `--where rotor=6ft_constant_chord` (one rotor of a file that holds several).
+    #[arg(long = "where", value_name = "COLUMN=VALUE")]
+    pub select: Option<String>,
     /// Also write a self-contained HTML report to DIR/index.html.
     #[arg(long)]
     pub report: Option<PathBuf>,
@@ -130,6 +134,7 @@ pub fn run(args: &CompareArgs, overrides: &Overrides) -> Result<(), CliError> {
     }
     let set = load_any(&args.data, &args.group)?;
     if set.kind == MeasurementKind::Stand {
+        let set = select(set, args.select.as_deref())?;
         return run_stand(args, &model, &set);
     }
     let comparison = compare(&model, &set);
@@ -171,6 +176,20 @@ pub fn run(args: &CompareArgs, overrides: &Overrides) -> Result<(), CliError> {
     }
     print_comparison(&comparison);
     Ok(())
+}
+
+/// `--where COLUMN=VALUE` on a stand set.
+pub fn select(set: MeasurementSet, select: Option<&str>) -> Result<MeasurementSet, CliError> {
+    let Some(text) = select else {
+        return Ok(set);
+    };
+    let (column, value) = text
+        .split_once('=')
+        .ok_or_else(|| CliError(format!("--where {text}: use COLUMN=VALUE")))?;
+    let set = rotorfmu::workbench::stand::select_rows(&set, column.trim(), value.trim())
+        .map_err(CliError)?;
+    require_points(&set)?;
+    Ok(set)
 }
 
 /// Whether a file's header is that of spanwise stations (an `r/R` column).

@@ -3,7 +3,6 @@
 
 use super::compare::{
     is_spanwise_file, load_as_written, load_data, loader_sentences, model_label, print_spanwise,
-    require_points,
 };
 use super::synth::parse_fraction;
 use super::{CliError, Overrides, load_aircraft};
@@ -64,6 +63,10 @@ pub struct DiagnoseArgs {
     /// Print one JSON object instead of text.
     #[arg(long)]
     pub json: bool,
+    /// Test-stand data: use only the rows whose text column reads this value, e.g.
+    /// `--where rotor=6ft_constant_chord` (one rotor of a file that holds several).
+    #[arg(long = "where", value_name = "COLUMN=VALUE")]
+    pub select: Option<String>,
     /// Test-stand data: spanwise c_l stations (`r/R`, `section_lift_coefficient` or `cl`, a run
     /// id) fitted together with the loads in --data.
     #[arg(long)]
@@ -408,8 +411,10 @@ fn run_stand(args: &DiagnoseArgs, model: &Rotorcraft) -> Result<(), CliError> {
     let set = if data_is_spanwise {
         None
     } else {
-        let set = load_as_written(&args.data, &args.group)?;
-        require_points(&set)?;
+        let set = super::compare::select(
+            load_as_written(&args.data, &args.group)?,
+            args.select.as_deref(),
+        )?;
         if set.kind != MeasurementKind::Stand {
             return Err(CliError(format!(
                 "{}: --spanwise goes with test-stand loads (thrust, torque or their coefficients), \

@@ -217,7 +217,7 @@ impl Quantity {
             Quantity::Airspeed => &["airspeed", "true_airspeed", "tas"],
             Quantity::ClimbRate => &["climb_rate", "rate_of_climb", "vertical_speed"],
             Quantity::Power => &["power", "measured_power", "shaft_power"],
-            Quantity::Collective => &["collective", "collective_pitch"],
+            Quantity::Collective => &["collective", "collective_pitch", "theta_075r"],
             Quantity::Thrust => &["thrust", "rotor_thrust", "measured_thrust"],
             Quantity::ThrustCoefficient => &["thrust_coefficient", "ct", "c_t"],
             Quantity::Torque => &["torque", "rotor_torque", "shaft_torque"],

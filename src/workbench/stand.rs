@@ -459,6 +459,57 @@ impl Serialize for StandComparison {
     }
 }
 
+/// The points of a set whose text column `column` reads `value` (one rotor of a file that holds
+/// several), conditions and groupings kept aligned.
+pub fn select_rows(
+    set: &MeasurementSet,
+    column: &str,
+    value: &str,
+) -> Result<MeasurementSet, String> {
+    let grouping = set
+        .groupings
+        .iter()
+        .find(|g| g.name.eq_ignore_ascii_case(column))
+        .ok_or_else(|| {
+            let known: Vec<&str> = set.groupings.iter().map(|g| g.name.as_str()).collect();
+            format!(
+                "{}: no text column '{column}' to select rows by (text columns: {})",
+                set.file,
+                known.join(", ")
+            )
+        })?;
+    let keep: Vec<bool> = grouping.values.iter().map(|v| v == value).collect();
+    if !keep.iter().any(|k| *k) {
+        let mut seen: Vec<&str> = Vec::new();
+        for v in &grouping.values {
+            if !seen.contains(&v.as_str()) {
+                seen.push(v);
+            }
+        }
+        return Err(format!(
+            "{}: no row has {column} = {value} (values: {})",
+            set.file,
+            seen.join(", ")
+        ));
+    }
+    let pick = |n: usize| (0..n).filter(|&i| keep[i]);
+    let mut out = set.clone();
+    out.points = pick(set.points.len())
+        .map(|i| set.points[i].clone())
+        .collect();
+    for c in &mut out.conditions {
+        c.values = pick(c.values.len()).map(|i| c.values[i]).collect();
+    }
+    for g in &mut out.groupings {
+        g.values = pick(g.values.len()).map(|i| g.values[i].clone()).collect();
+    }
+    out.notes.push(format!(
+        "rows with {column} = {value} only ({} points)",
+        out.points.len()
+    ));
+    Ok(out)
+}
+
 /// Effects of an aircraft in flight that a rotor on a stand does not have.
 pub(crate) const NOT_ON_A_STAND: [(&str, &str); 3] = [
     ("tail_rotor", "a stand has no tail rotor"),
