@@ -592,7 +592,7 @@ pub fn render_stand(
         html.push_str(&stand_candidates(d));
     }
     for (i, (label, c)) in stages.iter().enumerate() {
-        let _ = write!(html, "<h2>{}. {}</h2>\n", i + 1, escape(label));
+        let _ = writeln!(html, "<h2>{}. {}</h2>", i + 1, escape(label));
         html.push_str("<table><tr><th>quantity</th><th>points</th><th>mean %</th><th>RMS %</th><th>where it fails</th></tr>\n");
         for (key, q) in &c.quantities {
             let _ = writeln!(

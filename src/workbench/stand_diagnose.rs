@@ -452,9 +452,12 @@ impl StandDiagnosis {
     }
 }
 
+/// One held-out group: its name, its points and its spanwise rows (indices into the data).
+type Group = (String, Vec<usize>, Vec<usize>);
+
 /// How to hold runs out: by collective when the set has several, else by rotor speed, else
 /// every other point.
-fn held_out_groups(data: &StandData) -> (String, Vec<(String, Vec<usize>, Vec<usize>)>) {
+fn held_out_groups(data: &StandData) -> (String, Vec<Group>) {
     let distinct = |values: Vec<f64>| {
         let mut d: Vec<f64> = Vec::new();
         for v in values {
