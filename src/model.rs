@@ -477,8 +477,9 @@ impl Rotorcraft {
             cl_max: r.cl_max,
             polar: r.polar,
             tip_mach: r.nominal_speed * speed_ratio * r.radius / c.air.speed_of_sound,
-            compressibility: self.physics.compressibility,
-            stall_drag: self.physics.stall_drag,
+            // Drag rises act through section hooks (`Physics::hooks`).
+            compressibility: None,
+            stall_drag: None,
             radial_flow_drag: self.physics.radial_flow_drag,
         };
         let mut op = OperatingPoint {
@@ -516,11 +517,23 @@ impl Rotorcraft {
                     .physics
                     .induced_power_advance
                     .map_or(0.0, |law| law.increment(advance_ratio));
+            let freestream_inflow = c.climb_rate * r.vertical_share / tip_speed;
+            let mut induced_multiplier = kappa * ground;
+            for hook in &self.physics.hooks.inflow {
+                induced_multiplier *= hook.induced_factor(&crate::effects::InflowState {
+                    condition: c,
+                    rotor: i,
+                    advance_ratio,
+                    freestream_inflow,
+                    height_over_radius: c.wheel_height.map(|h| (h + r.hub_height) / r.radius),
+                    tip_mach: tip_speed / c.air.speed_of_sound,
+                });
+            }
             op.flows[i] = DiscFlow {
                 advance_ratio,
-                freestream_inflow: c.climb_rate * r.vertical_share / tip_speed,
+                freestream_inflow,
                 interference: [0.0; 3],
-                induced_multiplier: kappa * ground,
+                induced_multiplier,
                 vortex_ring_state: self.physics.vortex_ring_state,
                 lift_cutoff: 1.0,
             };
@@ -668,6 +681,16 @@ impl Rotorcraft {
                 continue;
             }
             swept[i] = owned;
+            // Section hooks reach every sweep of this rotor, the flap solver's included.
+            let _section_hooks = (!self.physics.hooks.section.is_empty()).then(|| {
+                let air = &op.condition.air;
+                let reynolds_unit = air.density * op.omega[i] * r.radius * r.radius
+                    / crate::effects::hooks::air_viscosity(air.temperature);
+                crate::effects::hooks::SectionGuard::install(
+                    &self.physics.hooks.section,
+                    reynolds_unit,
+                )
+            });
             let lift_out = elements.as_deref_mut().map(|e| {
                 e[i].resize(r.grid.element_count(), 0.0);
                 e[i].as_mut_slice()
@@ -680,6 +703,7 @@ impl Rotorcraft {
                     ),
                     _ => blade_element::evaluate_with_hub_forces(&r.grid, &input, lift_out),
                 };
+                self.apply_loads_hooks(op, i, flow, &mut out[i]);
                 continue;
             }
             out[i] = match (&r.flap, flapping) {
@@ -696,6 +720,34 @@ impl Rotorcraft {
                 ),
                 (None, _) => blade_element::evaluate(&r.grid, &input, lift_out),
             };
+            self.apply_loads_hooks(op, i, flow, &mut out[i]);
+        }
+    }
+
+    /// The effects' loads hooks on rotor `i` (none: nothing to do).
+    #[inline]
+    fn apply_loads_hooks(
+        &self,
+        op: &OperatingPoint,
+        i: usize,
+        flow: &DiscFlow,
+        loads: &mut RotorLoads,
+    ) {
+        if self.physics.hooks.loads.is_empty() {
+            return;
+        }
+        let r = &self.rotors[i];
+        let c = &op.condition;
+        let state = crate::effects::InflowState {
+            condition: c,
+            rotor: i,
+            advance_ratio: flow.advance_ratio,
+            freestream_inflow: flow.freestream_inflow,
+            height_over_radius: c.wheel_height.map(|h| (h + r.hub_height) / r.radius),
+            tip_mach: op.sections[i].tip_mach,
+        };
+        for hook in &self.physics.hooks.loads {
+            hook.adjust(&state, loads);
         }
     }
 

@@ -36,10 +36,12 @@ mod trim;
 
 use clap::{Args, Parser, Subcommand};
 use rotorfmu::aircraft::{Aircraft, AircraftError};
-use rotorfmu::effects::{EffectSet, catalog};
+use rotorfmu::effects::{Effect, EffectSet, catalog};
 use rotorfmu::inflow::InflowChoice;
 use rotorfmu::model::Rotorcraft;
+use std::ffi::OsString;
 use std::path::Path;
+use std::process::ExitCode;
 
 /// Helicopter rotor + inflow model: trim, validation against flight data, FMU export.
 #[derive(Debug, Parser)]
@@ -89,6 +91,30 @@ impl<E: std::error::Error> From<E> for CliError {
     }
 }
 
+/// The `rotorfmu` program on these arguments (the first is the program name), with
+/// `extra_effects` added to the effects catalog: a user's binary that calls it is the whole CLI
+/// with their effects, which aircraft files, `--effects`, `synth`, `diagnose` and `--apply` then
+/// know by name (`examples/custom_section_drag.rs`). Exit code 0, or 2 after `error: …`.
+pub fn run_with_effects<I, T>(args: I, extra_effects: &[&'static dyn Effect]) -> ExitCode
+where
+    I: IntoIterator<Item = T>,
+    T: Into<OsString> + Clone,
+{
+    let registered = extra_effects
+        .iter()
+        .try_for_each(|e| rotorfmu::effects::register(*e).map_err(CliError::from));
+    let result = registered.and_then(|()| run(Cli::parse_from(args)));
+    output::flush();
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            errln!("error: {e}");
+            ExitCode::from(2)
+        }
+    }
+}
+
+/// Run one parsed command.
 pub fn run(cli: Cli) -> Result<(), CliError> {
     match cli.command {
         Command::Trim(args) => trim::run(&args, &args.model),

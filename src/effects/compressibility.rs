@@ -2,7 +2,8 @@
 //! Δc_d = k (M − M_dd)^n (Prouty, *Helicopter Performance, Stability and Control*, §1: k = 12.5, n = 3;
 //! Lock's form has 20(M − M_crit)⁴); M is the local section Mach number.
 
-use super::{Effect, ParameterSpec, Physics};
+use super::{Effect, ParameterSpec, Physics, SectionCoefficients, SectionHook, SectionState};
+use std::sync::Arc;
 
 #[derive(Debug)]
 pub struct Compressibility;
@@ -51,14 +52,73 @@ impl Effect for Compressibility {
         PARAMETERS
     }
     fn apply(&self, values: &[f64], _variant: &str, physics: &mut Physics) {
-        physics.compressibility = Some((values[0], values[1], values[2]));
+        physics.hooks.section.push(Arc::new(DragDivergence {
+            mach_dd: values[0],
+            coefficient: values[1],
+            exponent: values[2],
+        }));
+    }
+}
+
+/// The section hook: Δc_d = k (M − M_dd)^n where the section Mach number M exceeds M_dd.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DragDivergence {
+    pub mach_dd: f64,
+    pub coefficient: f64,
+    pub exponent: f64,
+}
+
+impl SectionHook for DragDivergence {
+    #[inline]
+    fn adjust(&self, state: &SectionState, coefficients: &mut SectionCoefficients) {
+        let excess = state.mach - self.mach_dd;
+        if excess > 0.0 {
+            coefficients.drag += self.coefficient * excess.powf(self.exponent);
+        }
     }
 }
 
 #[cfg(test)]
 mod tests {
+    use super::*;
     use crate::aircraft::DragPolar;
     use crate::rotor::SectionModel;
+
+    #[test]
+    fn the_hook_adds_the_kernel_formula_bit_for_bit() {
+        let hook = DragDivergence {
+            mach_dd: 0.75,
+            coefficient: 12.5,
+            exponent: 3.0,
+        };
+        let section = SectionModel {
+            lift_curve_slope: 5.73,
+            cl_max: 1.4,
+            polar: DragPolar {
+                d0: 0.01,
+                d1: 0.0,
+                d2: 0.3,
+            },
+            tip_mach: 0.85,
+            compressibility: Some((0.75, 12.5, 3.0)),
+            stall_drag: None,
+            radial_flow_drag: false,
+        };
+        for (alpha, u) in [(0.05, 1.0), (0.1, 0.95), (-0.02, 0.5), (0.0, 1.1)] {
+            let mut c = SectionCoefficients {
+                lift: 0.0,
+                drag: section.polar.cd(alpha),
+            };
+            let state = SectionState {
+                radius: u,
+                alpha,
+                mach: section.tip_mach * u,
+                reynolds: 1e6,
+            };
+            hook.adjust(&state, &mut c);
+            assert_eq!(c.drag, section.drag(alpha, u));
+        }
+    }
 
     #[test]
     fn drag_rise_matches_formula_and_integrates_to_the_hover_profile_power() {

@@ -1,14 +1,18 @@
 //! The effects catalog: each physical effect is one file with a name from a fixed vocabulary, its
 //! parameters (defaults and physical bounds), a one-line reference and a known-answer test.
 //!
-//! An effect does not run inside the kernels. Switching it on writes plain numbers into
-//! [`Physics`], which the kernels read; so effects can be switched from the aircraft file, the
-//! command line or an FMU parameter without code changes and without a cost in the inner loops.
+//! Switching an effect on writes into [`Physics`], which the kernels read: plain numbers for the
+//! effects built into the kernels, or a hook ([`hooks`]) for effects that act on the section
+//! aerodynamics, the induced velocity or the integrated loads. Effects are switched from the
+//! aircraft file, the command line or an FMU parameter without code changes; an effect that is
+//! off costs nothing in the inner loops. Code outside the crate adds its own effects with
+//! [`register`] (the CLI's `rotorfmu::cli::run_with_effects`).
 
 pub mod compressibility;
 pub mod download;
 pub mod drivetrain_losses;
 pub mod ground_effect;
+pub mod hooks;
 pub mod induced_power_advance;
 pub mod induced_power_factor;
 pub mod parasite_drag;
@@ -20,7 +24,11 @@ pub mod tip_loss;
 pub mod vortex_ring_state;
 
 use crate::aircraft::{Aircraft, EffectSpec};
+pub use hooks::{
+    Hooks, InflowHook, InflowState, LoadsHook, SectionCoefficients, SectionHook, SectionState,
+};
 use std::fmt::Debug;
+use std::sync::RwLock;
 use thiserror::Error;
 
 /// One numeric parameter of an effect.
@@ -83,8 +91,44 @@ pub trait Effect: Debug + Send + Sync {
     fn apply(&self, values: &[f64], variant: &str, physics: &mut Physics);
 }
 
-/// All catalog effects in a fixed order.
+/// Effects registered from outside the crate ([`register`]), after the built-in ones.
+static REGISTERED: RwLock<Vec<&'static dyn Effect>> = RwLock::new(Vec::new());
+
+/// Add an effect to the catalog of this process: aircraft files, `--effects`, `synth`,
+/// `diagnose` and `--apply` then know it like a built-in one. Its name must be new.
+pub fn register(effect: &'static dyn Effect) -> Result<(), DuplicateEffect> {
+    let mut registered = REGISTERED.write().unwrap_or_else(|e| e.into_inner());
+    if built_in()
+        .iter()
+        .chain(registered.iter())
+        .any(|e| e.name() == effect.name())
+    {
+        return Err(DuplicateEffect(effect.name().into()));
+    }
+    registered.push(effect);
+    Ok(())
+}
+
+/// [`register`] refused an effect: the catalog has one of that name.
+#[derive(Debug, Error, Clone, PartialEq)]
+#[error("an effect named '{0}' is already in the catalog")]
+pub struct DuplicateEffect(pub String);
+
+/// All catalog effects in a fixed order: the built-in ones, then the registered ones.
 pub fn catalog() -> Vec<&'static dyn Effect> {
+    let mut all = built_in();
+    all.extend(
+        REGISTERED
+            .read()
+            .unwrap_or_else(|e| e.into_inner())
+            .iter()
+            .copied(),
+    );
+    all
+}
+
+/// The effects built into the crate.
+fn built_in() -> Vec<&'static dyn Effect> {
     vec![
         &induced_power_factor::InducedPowerFactor,
         &tip_loss::TipLoss,
@@ -125,10 +169,6 @@ pub struct Physics {
     pub ground_effect: Option<(ground_effect::Model, f64)>,
     /// Rotor interference.
     pub interference: Option<rotor_interference::Settings>,
-    /// Compressibility drag rise (drag-divergence Mach, coefficient, exponent).
-    pub compressibility: Option<(f64, f64, f64)>,
-    /// Stall / polar drag rise (extra quadratic term, onset angle \[rad\], coefficient).
-    pub stall_drag: Option<(f64, f64, f64)>,
     /// Fuselage download as a fraction of weight.
     pub download_fraction: f64,
     /// Drivetrain efficiency and auxiliary power \[W\].
@@ -143,6 +183,8 @@ pub struct Physics {
     pub induced_power_advance: Option<induced_power_advance::Law>,
     /// Section drag along the yawed relative velocity (radial flow).
     pub radial_flow_drag: bool,
+    /// Effects acting through hooks: section aerodynamics, induced velocity, rotor loads.
+    pub hooks: Hooks,
 }
 
 impl Default for Physics {
@@ -155,8 +197,6 @@ impl Default for Physics {
             tip_loss_form: tip_loss::Form::InflowModel,
             ground_effect: None,
             interference: None,
-            compressibility: None,
-            stall_drag: None,
             download_fraction: 0.0,
             drivetrain: None,
             tail_rotor: None,
@@ -164,6 +204,7 @@ impl Default for Physics {
             parasite_drag: None,
             induced_power_advance: None,
             radial_flow_drag: false,
+            hooks: Hooks::default(),
         }
     }
 }

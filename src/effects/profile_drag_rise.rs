@@ -1,7 +1,8 @@
 //! `profile_drag_rise`: extra profile drag with angle of attack — an added quadratic polar term and
 //! a stall drag rise Δc_d = k(|α| − α_s)² beyond the onset angle (Leishman, *Principles*, §7.6).
 
-use super::{Effect, ParameterSpec, Physics};
+use super::{Effect, ParameterSpec, Physics, SectionCoefficients, SectionHook, SectionState};
+use std::sync::Arc;
 
 #[derive(Debug)]
 pub struct ProfileDragRise;
@@ -50,14 +51,75 @@ impl Effect for ProfileDragRise {
         PARAMETERS
     }
     fn apply(&self, values: &[f64], _variant: &str, physics: &mut Physics) {
-        physics.stall_drag = Some((values[0], values[1].to_radians(), values[2]));
+        physics.hooks.section.push(Arc::new(DragRise {
+            extra_quadratic: values[0],
+            onset: values[1].to_radians(),
+            coefficient: values[2],
+        }));
+    }
+}
+
+/// The section hook: Δc_d = d2 α² + k (|α| − α_s)² beyond the onset angle α_s \[rad\].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DragRise {
+    pub extra_quadratic: f64,
+    pub onset: f64,
+    pub coefficient: f64,
+}
+
+impl SectionHook for DragRise {
+    #[inline]
+    fn adjust(&self, state: &SectionState, coefficients: &mut SectionCoefficients) {
+        let alpha = state.alpha;
+        coefficients.drag += self.extra_quadratic * alpha * alpha;
+        let beyond = alpha.abs() - self.onset;
+        if beyond > 0.0 {
+            coefficients.drag += self.coefficient * beyond * beyond;
+        }
     }
 }
 
 #[cfg(test)]
 mod tests {
+    use super::*;
     use crate::aircraft::DragPolar;
     use crate::rotor::SectionModel;
+
+    #[test]
+    fn the_hook_adds_the_kernel_formula_bit_for_bit() {
+        let hook = DragRise {
+            extra_quadratic: 0.3,
+            onset: 12f64.to_radians(),
+            coefficient: 30.0,
+        };
+        let section = SectionModel {
+            lift_curve_slope: 5.73,
+            cl_max: 1.4,
+            polar: DragPolar {
+                d0: 0.01,
+                d1: 0.002,
+                d2: 0.2,
+            },
+            tip_mach: 0.5,
+            compressibility: None,
+            stall_drag: Some((0.3, 12f64.to_radians(), 30.0)),
+            radial_flow_drag: false,
+        };
+        for alpha in [0.1, 0.3, -0.3, 0.0] {
+            let mut c = SectionCoefficients {
+                lift: 0.0,
+                drag: section.polar.cd(alpha),
+            };
+            let state = SectionState {
+                radius: 0.8,
+                alpha,
+                mach: 0.4,
+                reynolds: 1e6,
+            };
+            hook.adjust(&state, &mut c);
+            assert_eq!(c.drag, section.drag(alpha, 1.0));
+        }
+    }
 
     #[test]
     fn drag_rise_is_quadratic_then_stall() {

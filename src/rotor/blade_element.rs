@@ -8,6 +8,7 @@
 
 use super::RotorGrid;
 use crate::aircraft::DragPolar;
+use crate::effects::hooks::{ActiveSection, SectionCoefficients, SectionState};
 
 /// Where the induced inflow λ_i(r, ψ) seen by the blade elements comes from.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -278,38 +279,67 @@ fn sweep<const HUB_FORCES: bool, F: Fn(usize, f64, usize, f64, f64) -> f64>(
     let section = &input.section;
     let drag_rise = section.compressibility.is_some() || section.stall_drag.is_some();
     let radial = section.radial_flow_drag && input.advance_ratio != 0.0;
+    // Effects' section hooks (`crate::effects::hooks`): one more copy, with the calls per element.
+    if let Some(hooks) = crate::effects::hooks::active_section() {
+        let hooks = Some(&hooks);
+        return if radial {
+            sweep_with::<true, true, HUB_FORCES, true>(
+                grid,
+                input,
+                lift_out,
+                axisymmetric_field,
+                cost,
+                induced,
+                hooks,
+            )
+        } else {
+            sweep_with::<true, false, HUB_FORCES, true>(
+                grid,
+                input,
+                lift_out,
+                axisymmetric_field,
+                cost,
+                induced,
+                hooks,
+            )
+        };
+    }
     match (drag_rise, radial) {
-        (false, false) => sweep_with::<false, false, HUB_FORCES>(
+        (false, false) => sweep_with::<false, false, HUB_FORCES, false>(
             grid,
             input,
             lift_out,
             axisymmetric_field,
             cost,
             induced,
+            None,
         ),
-        (true, false) => sweep_with::<true, false, HUB_FORCES>(
+        (true, false) => sweep_with::<true, false, HUB_FORCES, false>(
             grid,
             input,
             lift_out,
             axisymmetric_field,
             cost,
             induced,
+            None,
         ),
-        (false, true) => sweep_with::<false, true, HUB_FORCES>(
+        (false, true) => sweep_with::<false, true, HUB_FORCES, false>(
             grid,
             input,
             lift_out,
             axisymmetric_field,
             cost,
             induced,
+            None,
         ),
-        (true, true) => sweep_with::<true, true, HUB_FORCES>(
+        (true, true) => sweep_with::<true, true, HUB_FORCES, false>(
             grid,
             input,
             lift_out,
             axisymmetric_field,
             cost,
             induced,
+            None,
         ),
     }
 }
@@ -336,11 +366,13 @@ const fn sum_count(hub_forces: bool) -> usize {
 
 /// `N` adjacent elements at one azimuth, without branches (reverse flow is a select).
 #[inline(always)]
+#[allow(clippy::too_many_arguments)]
 fn element_block<
     const N: usize,
     const DRAG_RISE: bool,
     const RADIAL: bool,
     const HUB_FORCES: bool,
+    const HOOKED: bool,
 >(
     input: &BladeElementInput,
     azimuth: &AzimuthTerms,
@@ -349,6 +381,7 @@ fn element_block<
     half_sigma_dr: &[f64; N],
     lift_weight: &[f64; N],
     lambda_i: &[f64; N],
+    hooked: Option<(&ActiveSection, &[f64; N])>,
 ) -> Contributions<N> {
     let section = &input.section;
     let mut c = [[0.0; N]; 8];
@@ -365,7 +398,24 @@ fn element_block<
         } else {
             section.polar.cd(alpha)
         };
-        let cl = lift_weight[l] * section.lift(alpha);
+        let (cl, cd) = match hooked {
+            Some((hooks, chord)) if HOOKED => {
+                let state = SectionState {
+                    radius: r,
+                    alpha,
+                    mach: section.tip_mach * u,
+                    reynolds: hooks.reynolds_unit * u * chord[l],
+                };
+                let mut c = SectionCoefficients {
+                    lift: section.lift(alpha),
+                    drag: cd,
+                };
+                hooks.adjust(&state, &mut c);
+                (c.lift, c.drag)
+            }
+            _ => (section.lift(alpha), cd),
+        };
+        let cl = lift_weight[l] * cl;
         // Reverse-flow region: no useful lift, profile drag only.
         let forward = u_t > 1e-6;
         let cl = if forward { cl } else { 0.0 };
@@ -413,15 +463,21 @@ fn add_lanes<const N: usize, const HUB_FORCES: bool>(
     }
 }
 
-/// `sweep` for one choice of drag model.
+/// `sweep` for one choice of drag model (and the section hooks, when `HOOKED`).
 #[inline(always)]
-fn sweep_with<const DRAG_RISE: bool, const RADIAL: bool, const HUB_FORCES: bool>(
+fn sweep_with<
+    const DRAG_RISE: bool,
+    const RADIAL: bool,
+    const HUB_FORCES: bool,
+    const HOOKED: bool,
+>(
     grid: &RotorGrid,
     input: &BladeElementInput,
     mut lift_out: Option<&mut [f64]>,
     axisymmetric_field: bool,
     cost: u64,
     induced: impl Fn(usize, f64, usize, f64, f64) -> f64,
+    hooks: Option<&ActiveSection>,
 ) -> (RotorLoads, HubForces) {
     let flapping = input.flapping.unwrap_or_default();
     let flaps = flapping.cosine != 0.0 || flapping.sine != 0.0;
@@ -462,6 +518,9 @@ fn sweep_with<const DRAG_RISE: bool, const RADIAL: bool, const HUB_FORCES: bool>
         .find(|&i| lift_weight(i) == 1.0)
         .map_or(0, |i| i + 1);
     let full_blocks = full_lift / LANES;
+    // Chord c/R at a station (the section hooks' Reynolds number): N c/(πR) is the solidity.
+    let chord_over_radius =
+        |i: usize| grid.local_solidity[i] * std::f64::consts::PI / f64::from(grid.blade_count);
     let blocks = radial.div_ceil(LANES);
     let mut loads = RotorLoads::default();
     let mut hub = HubForces::default();
@@ -498,7 +557,8 @@ fn sweep_with<const DRAG_RISE: bool, const RADIAL: bool, const HUB_FORCES: bool>
             let i = b * LANES;
             let r: &[f64; LANES] = r[i..i + LANES].try_into().unwrap();
             let lambda_i = std::array::from_fn(|l| induced(k, r[l], i + l, sin_psi, cos_psi));
-            let c = element_block::<LANES, DRAG_RISE, RADIAL, HUB_FORCES>(
+            let chord = hooks.map(|h| (h, std::array::from_fn(|l| chord_over_radius(i + l))));
+            let c = element_block::<LANES, DRAG_RISE, RADIAL, HUB_FORCES, HOOKED>(
                 input,
                 &azimuth,
                 r,
@@ -506,6 +566,7 @@ fn sweep_with<const DRAG_RISE: bool, const RADIAL: bool, const HUB_FORCES: bool>
                 half_sigma_dr[i..i + LANES].try_into().unwrap(),
                 &[1.0; LANES],
                 &lambda_i,
+                chord.as_ref().map(|(h, c)| (*h, c)),
             );
             add_lanes::<LANES, HUB_FORCES>(&mut sums, &c);
             if let Some(row) = out_row.as_deref_mut() {
@@ -518,7 +579,8 @@ fn sweep_with<const DRAG_RISE: bool, const RADIAL: bool, const HUB_FORCES: bool>
             let i = b * LANES;
             let station = |l: usize| (i + l).min(radial - 1);
             let r = std::array::from_fn(|l| r[station(l)]);
-            let c = element_block::<LANES, DRAG_RISE, RADIAL, HUB_FORCES>(
+            let chord = hooks.map(|h| (h, std::array::from_fn(|l| chord_over_radius(station(l)))));
+            let c = element_block::<LANES, DRAG_RISE, RADIAL, HUB_FORCES, HOOKED>(
                 input,
                 &azimuth,
                 &r,
@@ -532,6 +594,7 @@ fn sweep_with<const DRAG_RISE: bool, const RADIAL: bool, const HUB_FORCES: bool>
                 }),
                 &std::array::from_fn(|l| lift_weight(station(l))),
                 &std::array::from_fn(|l| induced(k, r[l], station(l), sin_psi, cos_psi)),
+                chord.as_ref().map(|(h, c)| (*h, c)),
             );
             add_lanes::<LANES, HUB_FORCES>(&mut sums, &c);
             if let Some(row) = out_row.as_deref_mut() {
