@@ -865,4 +865,61 @@ mod tests {
         assert!(loads.moment_sine > 0.0 && loads.thrust > 0.0);
         assert!(loads.power_profile > 0.0 && loads.power_induced > 0.0);
     }
+    /// The drag rises as section hooks give the kernel's built-in drag rises bit for bit: hover
+    /// and forward flight, with and without hub forces and the yawed-flow drag.
+    #[test]
+    fn drag_rise_hooks_equal_the_built_in_drag_rise_bit_for_bit() {
+        use crate::effects::SectionHook;
+        use crate::effects::compressibility::DragDivergence;
+        use crate::effects::hooks::SectionGuard;
+        use crate::effects::profile_drag_rise::DragRise;
+        use std::sync::Arc;
+        let grid = RotorGrid::new(&rotor(-8.0), 17, 24);
+        let hooks: Vec<Arc<dyn SectionHook>> = vec![
+            Arc::new(DragDivergence {
+                mach_dd: 0.7,
+                coefficient: 12.5,
+                exponent: 3.0,
+            }),
+            Arc::new(DragRise {
+                extra_quadratic: 0.3,
+                onset: 0.12,
+                coefficient: 30.0,
+            }),
+        ];
+        for (mu, radial) in [(0.0, false), (0.3, false), (0.3, true)] {
+            let mut input = hover_input(InducedField::Harmonic {
+                mean: 0.03,
+                sine: 0.01,
+                cosine: 0.02,
+            });
+            input.advance_ratio = mu;
+            input.cyclic_sine = -0.05;
+            input.lift_cutoff = 0.97;
+            input.section.tip_mach = 0.8;
+            input.section.radial_flow_drag = radial;
+            let mut built_in = input;
+            built_in.section.compressibility = Some((0.7, 12.5, 3.0));
+            built_in.section.stall_drag = Some((0.3, 0.12, 30.0));
+            let expected = evaluate_with_hub_forces(&grid, &built_in, None);
+            let plain = evaluate_with_hub_forces(&grid, &input, None);
+            let _guard = SectionGuard::install(&hooks, 1e6);
+            let hooked = evaluate_with_hub_forces(&grid, &input, None);
+            assert_eq!(hooked, expected, "μ {mu}, radial {radial}");
+            assert_eq!(evaluate(&grid, &input, None), expected.0);
+            assert!(plain.0.power_profile < expected.0.power_profile);
+        }
+        // The guard gone, the plain kernel again.
+        let input = hover_input(InducedField::Harmonic {
+            mean: 0.03,
+            sine: 0.0,
+            cosine: 0.0,
+        });
+        let before = evaluate(&grid, &input, None);
+        {
+            let _guard = SectionGuard::install(&hooks, 1e6);
+            assert_ne!(evaluate(&grid, &input, None), before);
+        }
+        assert_eq!(evaluate(&grid, &input, None), before);
+    }
 }
