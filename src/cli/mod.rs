@@ -1,5 +1,9 @@
 //! Command-line front end. All terminal and file I/O of the tool lives here.
 
+// The doc comments of the argument structs are clap's `--help` text, where brackets are literal
+// (`[model] inflow`, `[deg]`): they are not links.
+#![allow(rustdoc::broken_intra_doc_links)]
+
 /// `println!` that never panics: a closed reader ends the program quietly (see [`output`]).
 macro_rules! outln {
     () => { $crate::cli::output::out(format_args!("\n")) };

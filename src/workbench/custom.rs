@@ -1,10 +1,13 @@
 //! Write your own effect and have `diagnose` consider it.
 //!
-//! The catalog effects (`crate::effects`) write into the fixed set of numbers the kernels read,
-//! so a new kind of physics cannot be added there without changing the core. What a user can
-//! always add is an effect on the *outputs* of each trimmed point: a power or collective
-//! correction that depends on the point's conditions, its trimmed state and a few parameters —
-//! an accessory load, an installation loss, a gauge calibration, a correlation of their own.
+//! An effect that acts inside the physics (section aerodynamics, induced velocity, rotor loads)
+//! is an [`crate::effects::Effect`] with a hook ([`crate::effects::hooks`]), registered with
+//! [`crate::effects::register`] (the CLI: [`crate::cli::run_with_effects`]); it then behaves like a
+//! catalog effect everywhere, `--apply` included (`examples/custom_section_drag.rs`). What this
+//! module adds is simpler: an effect on the *outputs* of each trimmed point — a power or
+//! collective correction that depends on the point's conditions, its trimmed state and a few
+//! parameters: an accessory load, an installation loss, a gauge calibration, a correlation of
+//! their own.
 //!
 //! Implement [`OutputEffect`] and pass it in [`crate::workbench::diagnose::DiagnoseOptions`]`::custom`:
 //! it becomes a candidate like any catalog effect (applicability, signature at its defaults,
