@@ -682,15 +682,11 @@ impl Rotorcraft {
             }
             swept[i] = owned;
             // Section hooks reach every sweep of this rotor, the flap solver's included.
-            let _section_hooks = (!self.physics.hooks.section.is_empty()).then(|| {
-                let air = &op.condition.air;
-                let reynolds_unit = air.density * op.omega[i] * r.radius * r.radius
-                    / crate::effects::hooks::air_viscosity(air.temperature);
-                crate::effects::hooks::SectionGuard::install(
-                    &self.physics.hooks.section,
-                    reynolds_unit,
-                )
-            });
+            let _section_hooks = if self.physics.hooks.section.is_empty() {
+                None
+            } else {
+                Some(self.install_section_hooks(op, i))
+            };
             let lift_out = elements.as_deref_mut().map(|e| {
                 e[i].resize(r.grid.element_count(), 0.0);
                 e[i].as_mut_slice()
@@ -722,6 +718,21 @@ impl Rotorcraft {
             };
             self.apply_loads_hooks(op, i, flow, &mut out[i]);
         }
+    }
+
+    /// Install the section hooks for rotor `i`'s sweeps. Out of line: the viscosity's `powf`
+    /// would otherwise be hoisted above the test for hooks, into every evaluation.
+    #[cold]
+    #[inline(never)]
+    fn install_section_hooks(
+        &self,
+        op: &OperatingPoint,
+        i: usize,
+    ) -> crate::effects::hooks::SectionGuard<'_> {
+        let (air, r) = (&op.condition.air, &self.rotors[i]);
+        let reynolds_unit = air.density * op.omega[i] * r.radius * r.radius
+            / crate::effects::hooks::air_viscosity(air.temperature);
+        crate::effects::hooks::SectionGuard::install(&self.physics.hooks.section, reynolds_unit)
     }
 
     /// The effects' loads hooks on rotor `i` (none: nothing to do).

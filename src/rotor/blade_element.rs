@@ -281,28 +281,16 @@ fn sweep<const HUB_FORCES: bool, F: Fn(usize, f64, usize, f64, f64) -> f64>(
     let radial = section.radial_flow_drag && input.advance_ratio != 0.0;
     // Effects' section hooks (`crate::effects::hooks`): one more copy, with the calls per element.
     if let Some(hooks) = crate::effects::hooks::active_section() {
-        let hooks = Some(&hooks);
-        return if radial {
-            sweep_with::<true, true, HUB_FORCES, true>(
-                grid,
-                input,
-                lift_out,
-                axisymmetric_field,
-                cost,
-                induced,
-                hooks,
-            )
-        } else {
-            sweep_with::<true, false, HUB_FORCES, true>(
-                grid,
-                input,
-                lift_out,
-                axisymmetric_field,
-                cost,
-                induced,
-                hooks,
-            )
-        };
+        return sweep_hooked::<HUB_FORCES, F>(
+            grid,
+            input,
+            lift_out,
+            axisymmetric_field,
+            cost,
+            induced,
+            &hooks,
+            radial,
+        );
     }
     match (drag_rise, radial) {
         (false, false) => sweep_with::<false, false, HUB_FORCES, false>(
@@ -341,6 +329,44 @@ fn sweep<const HUB_FORCES: bool, F: Fn(usize, f64, usize, f64, f64) -> f64>(
             induced,
             None,
         ),
+    }
+}
+
+/// The sweep with the section hooks: out of line, so that the plain loops, inlined into
+/// `evaluate_impl`, compile as they do without hooks.
+#[inline(never)]
+#[allow(clippy::too_many_arguments)]
+fn sweep_hooked<const HUB_FORCES: bool, F: Fn(usize, f64, usize, f64, f64) -> f64>(
+    grid: &RotorGrid,
+    input: &BladeElementInput,
+    lift_out: Option<&mut [f64]>,
+    axisymmetric_field: bool,
+    cost: u64,
+    induced: F,
+    hooks: &ActiveSection,
+    radial: bool,
+) -> (RotorLoads, HubForces) {
+    let hooks = Some(hooks);
+    if radial {
+        sweep_with::<true, true, HUB_FORCES, true>(
+            grid,
+            input,
+            lift_out,
+            axisymmetric_field,
+            cost,
+            induced,
+            hooks,
+        )
+    } else {
+        sweep_with::<true, false, HUB_FORCES, true>(
+            grid,
+            input,
+            lift_out,
+            axisymmetric_field,
+            cost,
+            induced,
+            hooks,
+        )
     }
 }
 
@@ -557,7 +583,11 @@ fn sweep_with<
             let i = b * LANES;
             let r: &[f64; LANES] = r[i..i + LANES].try_into().unwrap();
             let lambda_i = std::array::from_fn(|l| induced(k, r[l], i + l, sin_psi, cos_psi));
-            let chord = hooks.map(|h| (h, std::array::from_fn(|l| chord_over_radius(i + l))));
+            let chord = if HOOKED {
+                hooks.map(|h| (h, std::array::from_fn(|l| chord_over_radius(i + l))))
+            } else {
+                None
+            };
             let c = element_block::<LANES, DRAG_RISE, RADIAL, HUB_FORCES, HOOKED>(
                 input,
                 &azimuth,
@@ -579,7 +609,11 @@ fn sweep_with<
             let i = b * LANES;
             let station = |l: usize| (i + l).min(radial - 1);
             let r = std::array::from_fn(|l| r[station(l)]);
-            let chord = hooks.map(|h| (h, std::array::from_fn(|l| chord_over_radius(station(l)))));
+            let chord = if HOOKED {
+                hooks.map(|h| (h, std::array::from_fn(|l| chord_over_radius(station(l)))))
+            } else {
+                None
+            };
             let c = element_block::<LANES, DRAG_RISE, RADIAL, HUB_FORCES, HOOKED>(
                 input,
                 &azimuth,
