@@ -477,8 +477,9 @@ impl Rotorcraft {
             cl_max: r.cl_max,
             polar: r.polar,
             tip_mach: r.nominal_speed * speed_ratio * r.radius / c.air.speed_of_sound,
-            compressibility: self.physics.compressibility,
-            stall_drag: self.physics.stall_drag,
+            // Drag rises act through section hooks (`Physics::hooks`).
+            compressibility: None,
+            stall_drag: None,
             radial_flow_drag: self.physics.radial_flow_drag,
         };
         let mut op = OperatingPoint {
@@ -516,11 +517,23 @@ impl Rotorcraft {
                     .physics
                     .induced_power_advance
                     .map_or(0.0, |law| law.increment(advance_ratio));
+            let freestream_inflow = c.climb_rate * r.vertical_share / tip_speed;
+            let mut induced_multiplier = kappa * ground;
+            for hook in &self.physics.hooks.inflow {
+                induced_multiplier *= hook.induced_factor(&crate::effects::InflowState {
+                    condition: c,
+                    rotor: i,
+                    advance_ratio,
+                    freestream_inflow,
+                    height_over_radius: c.wheel_height.map(|h| (h + r.hub_height) / r.radius),
+                    tip_mach: tip_speed / c.air.speed_of_sound,
+                });
+            }
             op.flows[i] = DiscFlow {
                 advance_ratio,
-                freestream_inflow: c.climb_rate * r.vertical_share / tip_speed,
+                freestream_inflow,
                 interference: [0.0; 3],
-                induced_multiplier: kappa * ground,
+                induced_multiplier,
                 vortex_ring_state: self.physics.vortex_ring_state,
                 lift_cutoff: 1.0,
             };
@@ -668,6 +681,12 @@ impl Rotorcraft {
                 continue;
             }
             swept[i] = owned;
+            // Section hooks reach every sweep of this rotor, the flap solver's included.
+            let _section_hooks = if self.physics.hooks.section.is_empty() {
+                None
+            } else {
+                Some(self.install_section_hooks(op, i))
+            };
             let lift_out = elements.as_deref_mut().map(|e| {
                 e[i].resize(r.grid.element_count(), 0.0);
                 e[i].as_mut_slice()
@@ -680,6 +699,7 @@ impl Rotorcraft {
                     ),
                     _ => blade_element::evaluate_with_hub_forces(&r.grid, &input, lift_out),
                 };
+                self.apply_loads_hooks(op, i, flow, &mut out[i]);
                 continue;
             }
             out[i] = match (&r.flap, flapping) {
@@ -696,6 +716,49 @@ impl Rotorcraft {
                 ),
                 (None, _) => blade_element::evaluate(&r.grid, &input, lift_out),
             };
+            self.apply_loads_hooks(op, i, flow, &mut out[i]);
+        }
+    }
+
+    /// Install the section hooks for rotor `i`'s sweeps. Out of line: the viscosity's `powf`
+    /// would otherwise be hoisted above the test for hooks, into every evaluation.
+    #[cold]
+    #[inline(never)]
+    fn install_section_hooks(
+        &self,
+        op: &OperatingPoint,
+        i: usize,
+    ) -> crate::effects::hooks::SectionGuard<'_> {
+        let (air, r) = (&op.condition.air, &self.rotors[i]);
+        let reynolds_unit = air.density * op.omega[i] * r.radius * r.radius
+            / crate::effects::hooks::air_viscosity(air.temperature);
+        crate::effects::hooks::SectionGuard::install(&self.physics.hooks.section, reynolds_unit)
+    }
+
+    /// The effects' loads hooks on rotor `i` (none: nothing to do).
+    #[inline]
+    fn apply_loads_hooks(
+        &self,
+        op: &OperatingPoint,
+        i: usize,
+        flow: &DiscFlow,
+        loads: &mut RotorLoads,
+    ) {
+        if self.physics.hooks.loads.is_empty() {
+            return;
+        }
+        let r = &self.rotors[i];
+        let c = &op.condition;
+        let state = crate::effects::InflowState {
+            condition: c,
+            rotor: i,
+            advance_ratio: flow.advance_ratio,
+            freestream_inflow: flow.freestream_inflow,
+            height_over_radius: c.wheel_height.map(|h| (h + r.hub_height) / r.radius),
+            tip_mach: op.sections[i].tip_mach,
+        };
+        for hook in &self.physics.hooks.loads {
+            hook.adjust(&state, loads);
         }
     }
 
@@ -862,6 +925,19 @@ impl Rotorcraft {
         loads: &mut [RotorLoads],
         rates: &mut [f64],
     ) {
+        self.state_rates_with_flows(op, controls, states, loads, rates);
+    }
+
+    /// [`Self::state_rates`], returning the coupled flows they were evaluated with (those of
+    /// [`Self::coupled_flows`] at these states), so a caller needing them does not recompute them.
+    pub fn state_rates_with_flows(
+        &self,
+        op: &OperatingPoint,
+        controls: &Controls,
+        states: &[f64],
+        loads: &mut [RotorLoads],
+        rates: &mut [f64],
+    ) -> Flows {
         let per = self.inflow.state_count();
         let (flows, mut elements) = self.loads_at(op, controls, states, None, loads, None);
         self.scale_element_loads(&mut elements);
@@ -894,6 +970,7 @@ impl Rotorcraft {
                 *rate *= op.omega[i];
             }
         }
+        flows
     }
 
     /// The loads the inflow equations see when κ acts on them (the T625 paper eq 7 form: thrust and
@@ -931,8 +1008,17 @@ impl Rotorcraft {
 
     /// Largest state eigenvalue estimate [1/s] (sets the integrator's sub-step).
     pub fn fastest_rate(&self, op: &OperatingPoint, states: &[f64]) -> f64 {
+        self.fastest_rate_with_flows(op, states, &self.coupled_flows(op, states))
+    }
+
+    /// [`Self::fastest_rate`] with the coupled flows at these states already at hand.
+    pub fn fastest_rate_with_flows(
+        &self,
+        op: &OperatingPoint,
+        states: &[f64],
+        flows: &[DiscFlow],
+    ) -> f64 {
         let per = self.inflow.state_count();
-        let flows = self.coupled_flows(op, states);
         (0..self.rotors.len())
             .map(|i| {
                 let feedback = self.aircraft.rotors[i].solidity() * self.rotors[i].lift_curve_slope

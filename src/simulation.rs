@@ -1,8 +1,9 @@
 //! Time-domain simulation: the rotor model with inflow states (and an optional heave degree of
 //! freedom) advanced by [`Simulation::step`]. This is what the FMU wraps; inputs and outputs are SI.
 //!
-//! The step is split into RK4 sub-steps no longer than 1.5/|λ_max|, where λ_max is the fastest
-//! inflow (or heave) eigenvalue estimate, so any communication step is stable.
+//! The step is split into second-order Runge–Kutta (Ralston) sub-steps no longer than
+//! [`STABLE_SUBSTEP`]/|λ_max|, where λ_max is the fastest inflow (or heave) eigenvalue estimate,
+//! so any communication step is stable.
 //!
 //! Fail loud, never wrong: inputs are checked against [`limits`] (the ranges the FMU declares);
 //! after every initialization and step the states and outputs must lie in the physical
@@ -18,7 +19,8 @@ use crate::atmosphere::{AirState, STANDARD_GRAVITY};
 use crate::effects::{EffectError, EffectSet, EffectState};
 use crate::inflow::InflowChoice;
 use crate::model::{
-    AircraftLoads, Controls, FlightCondition, MAX_ROTORS, ModelError, OperatingPoint, Rotorcraft,
+    AircraftLoads, Controls, FlightCondition, Flows, MAX_ROTORS, ModelError, OperatingPoint,
+    Rotorcraft,
 };
 use crate::rotor::{RotorLoads, work};
 use crate::trim::level_flight::{self, LevelFlightError, LevelFlightProblem, LevelFlightTrim};
@@ -43,8 +45,13 @@ fn zero_if_negligible(value: f64) -> f64 {
     if value.abs() < NEGLIGIBLE { 0.0 } else { value }
 }
 
-/// Most RK4 sub-steps one step may take; a longer step fails (the importer retries shorter).
+/// Most sub-steps one step may take; a longer step fails (the importer retries shorter).
 pub const MAX_SUBSTEPS: usize = 10_000;
+
+/// Largest h|λ_max| of a sub-step. Ralston's method is stable to h|λ| = 2 on the negative real
+/// axis (|1 + z + z²/2| ≤ 1); 1 leaves a factor 2 for the eigenvalue estimate's error and for the
+/// complex modes of the skewed wake, more than RK4 had at 1.5 (its limit 2.79).
+pub const STABLE_SUBSTEP: f64 = 1.0;
 
 /// The work budget the FMU arms for each call ([`crate::rotor::work`] units: one blade
 /// element evaluated once, 6–20 ns on the development machine), ≤ 0.4 s of model work.
@@ -379,8 +386,10 @@ pub struct Simulation {
     outputs: SimulationOutputs,
     /// State rates where the outputs were last evaluated (derived data, never serialized).
     end_rates: Option<EndOfStepRates>,
-    /// RK4 work space, kept between steps (derived data).
-    rk4_buffers: Vec<f64>,
+    /// Integrator work space, kept between steps (derived data).
+    substep_buffers: Vec<f64>,
+    /// The last step's operating point and envelope (derived data, never serialized).
+    condition: Option<ConditionCache>,
     /// The accepted input ranges.
     limits: InputLimits,
     /// Blade-element work one call may do (None: unlimited).
@@ -420,9 +429,19 @@ impl LevelTrimMemory {
     }
 }
 
+/// The operating point of a step without heave and its envelope, with the inputs they were made
+/// from: they depend on nothing else but the model (a rebuilt model drops them), so a step at
+/// bit-for-bit the same inputs reuses them.
+#[derive(Debug, Clone)]
+struct ConditionCache {
+    inputs: [u64; SimulationInputs::COUNT],
+    op: OperatingPoint,
+    envelope: Envelope,
+}
+
 /// The state rates at the end of a step, where the outputs are evaluated, with everything they
-/// depend on besides the model: the next step's first RK4 stage is the same evaluation when none
-/// of it changed in between (first-same-as-last), which saves one of five load evaluations.
+/// depend on besides the model: the next step's first stage is the same evaluation when none
+/// of it changed in between (first-same-as-last), which saves one of three load evaluations.
 #[derive(Debug, Clone)]
 struct EndOfStepRates {
     inputs: SimulationInputs,
@@ -430,6 +449,9 @@ struct EndOfStepRates {
     /// The integrated vector (states, then height and climb rate with heave) and its rates.
     integrated: Vec<f64>,
     rates: Vec<f64>,
+    /// [`Rotorcraft::fastest_rate`] there, from the same coupled flows (sets the next step's
+    /// sub-steps when nothing changed).
+    fastest_rate: f64,
 }
 
 impl EndOfStepRates {
@@ -565,7 +587,8 @@ impl Simulation {
             collective_used: inputs.collective,
             outputs,
             end_rates: None,
-            rk4_buffers: Vec::new(),
+            substep_buffers: Vec::new(),
+            condition: None,
             limits,
             work_budget: None,
             rollback: Vec::new(),
@@ -667,6 +690,7 @@ impl Simulation {
         self.options = options;
         self.end_rates = None;
         self.level = None;
+        self.condition = None;
         Ok(())
     }
 
@@ -700,6 +724,7 @@ impl Simulation {
         self.end_rates = None;
         // A changed model is trimmed afresh (the memory's inputs would say nothing changed).
         self.level = None;
+        self.condition = None;
         Ok(())
     }
 
@@ -778,6 +803,7 @@ impl Simulation {
             if let Some(outputs) = outputs_before {
                 self.outputs = outputs;
             }
+            self.condition = None;
         }
         result
     }
@@ -892,21 +918,37 @@ impl Simulation {
     /// operating point at the end of the step.
     fn advance(&mut self, dt: f64) -> Result<OperatingPoint, SimulationError> {
         self.limits.check(&self.inputs)?;
-        let op = self.operating_point()?;
+        let op = match &self.condition {
+            Some(held) if !self.options.heave_dynamics && held.inputs == self.inputs.bits() => {
+                held.op.clone()
+            }
+            _ => {
+                let op = self.operating_point()?;
+                if !self.options.heave_dynamics {
+                    self.condition = Some(ConditionCache {
+                        inputs: self.inputs.bits(),
+                        envelope: Envelope::at(&self.model, &op, self.inputs.weight),
+                        op: op.clone(),
+                    });
+                }
+                op
+            }
+        };
         if !self.options.trim_collective {
             self.collective_used = self.inputs.collective;
         }
-        let rate = self
-            .model
-            .fastest_rate(&op, &self.states)
-            .max(self.heave_rate(&op));
-        let needed = (dt * rate / 1.5).ceil().max(1.0);
+        let inflow_rate = match &self.end_rates {
+            Some(end) if self.end_rates_hold(end) => end.fastest_rate,
+            _ => self.model.fastest_rate(&op, &self.states),
+        };
+        let rate = inflow_rate.max(self.heave_rate(&op));
+        let needed = (dt * rate / STABLE_SUBSTEP).ceil().max(1.0);
         let affordable = needed <= MAX_SUBSTEPS as f64; // false for NaN
         if !affordable {
             return Err(SimulationError::TooExpensive(format!(
-                "a step of {dt} s needs {needed:e} RK4 sub-steps (fastest inflow mode {rate:.4e} 1/s), \
+                "a step of {dt} s needs {needed:e} sub-steps (fastest inflow mode {rate:.4e} 1/s), \
                  more than the {MAX_SUBSTEPS} one step may take: use steps of at most {:.4e} s",
-                MAX_SUBSTEPS as f64 * 1.5 / rate
+                MAX_SUBSTEPS as f64 * STABLE_SUBSTEP / rate
             )));
         }
         let substeps = needed as usize;
@@ -916,7 +958,7 @@ impl Simulation {
             if self.options.trim_collective {
                 self.collective_used = self.collective_for_lift(&op)?;
             }
-            self.rk4(&mut op, h)?;
+            self.substep(&mut op, h)?;
         }
         self.time += dt;
         // Without heave the flight condition did not move during the step: reuse its flow.
@@ -936,7 +978,13 @@ impl Simulation {
                 .and_then(|()| self.limits.check_value(6, self.climb_rate))
                 .map_err(|e| outside(format!("heave dynamics: {e}")))?;
         }
-        let envelope = Envelope::at(&self.model, op, self.inputs.weight);
+        let envelope = match &self.condition {
+            // The operating point of a step without heave is the one made from the inputs.
+            Some(held) if !self.options.heave_dynamics && held.inputs == self.inputs.bits() => {
+                held.envelope
+            }
+            _ => Envelope::at(&self.model, op, self.inputs.weight),
+        };
         envelope
             .check_states(&self.states, self.model.states_per_rotor())
             .map_err(outside)?;
@@ -1056,6 +1104,7 @@ impl Simulation {
         self.outputs = snapshot.outputs.clone();
         self.end_rates = None;
         self.level = level;
+        self.condition = None;
         Ok(())
     }
 
@@ -1240,16 +1289,21 @@ impl Simulation {
         })
     }
 
-    /// One RK4 sub-step of inflow states (and heave).
-    fn rk4(&mut self, op: &mut OperatingPoint, h: f64) -> Result<(), SimulationError> {
+    /// One sub-step of inflow states (and heave): Ralston's two-stage, second-order Runge–Kutta
+    /// method (Ralston 1962, "Runge–Kutta methods with minimum error bounds"),
+    /// y₁ = y + h(k₀ + 3k₁)/4 with k₁ = f(y + 2h k₀/3). Its error constants are the smallest of
+    /// the two-stage methods; at 1 ms the inflow modes are resolved (h|λ_max| = 0.13 in hover and
+    /// 0.17 at 20 m/s on the Dragon 50), so the second order moves the outputs by ≤ 7e-5 of their
+    /// size against RK4 (`examples/bench_step_accuracy.rs`) for half the load evaluations.
+    fn substep(&mut self, op: &mut OperatingPoint, h: f64) -> Result<(), SimulationError> {
         let heave = self.options.heave_dynamics;
         let len = self.integrated_len();
         // Buffers kept from the last step (taken out so `self` stays borrowable): a step
         // allocates and clears nothing here.
-        let mut buffers = std::mem::take(&mut self.rk4_buffers);
-        buffers.resize(6 * len, 0.0);
-        let result = self.rk4_with(&mut buffers, op, h);
-        self.rk4_buffers = buffers;
+        let mut buffers = std::mem::take(&mut self.substep_buffers);
+        buffers.resize(4 * len, 0.0);
+        let result = self.substep_with(&mut buffers, op, h);
+        self.substep_buffers = buffers;
         let (height, climb) = result?;
         if let (true, Some(height), Some(climb)) = (heave, height, climb) {
             self.height = height.max(0.0);
@@ -1259,9 +1313,9 @@ impl Simulation {
         Ok(())
     }
 
-    /// [`Self::rk4`] in the given work space; returns the new height and climb rate (heave).
+    /// [`Self::substep`] in the given work space; returns the new height and climb rate (heave).
     #[allow(clippy::type_complexity)]
-    fn rk4_with(
+    fn substep_with(
         &mut self,
         buffers: &mut [f64],
         op: &OperatingPoint,
@@ -1272,17 +1326,14 @@ impl Simulation {
         let len = self.integrated_len();
         let (y, rest) = buffers.split_at_mut(len);
         let (stage, rest) = rest.split_at_mut(len);
-        let (k0, rest) = rest.split_at_mut(len);
-        let (k1, rest) = rest.split_at_mut(len);
-        let (k2, k3) = rest.split_at_mut(len);
-        let k = [k0, k1, k2, k3];
+        let (k0, k1) = rest.split_at_mut(len);
+        let k = [k0, k1];
         self.integrated_into(y);
         stage.copy_from_slice(y);
-        for s in 0..4 {
-            if s > 0 {
-                let factor = if s == 3 { h } else { 0.5 * h };
+        for s in 0..2 {
+            if s == 1 {
                 for j in 0..len {
-                    stage[j] = y[j] + factor * k[s - 1][j];
+                    stage[j] = y[j] + 2.0 / 3.0 * h * k[0][j];
                 }
             }
             if s == 0
@@ -1306,9 +1357,7 @@ impl Simulation {
             self.rates(op_ref, stage_states, k[s], &mut loads);
         }
         for j in 0..len {
-            y[j] = zero_if_negligible(
-                y[j] + h / 6.0 * (k[0][j] + 2.0 * k[1][j] + 2.0 * k[2][j] + k[3][j]),
-            );
+            y[j] = zero_if_negligible(y[j] + h * (0.25 * k[0][j] + 0.75 * k[1][j]));
         }
         if y.iter().any(|v| !v.is_finite()) {
             return Err(SimulationError::OutsideEnvelope(with_cause(
@@ -1317,6 +1366,23 @@ impl Simulation {
         }
         self.states.copy_from_slice(&y[..n]);
         Ok((y.get(n).copied(), y.get(n + 1).copied()))
+    }
+
+    /// Whether `end` was evaluated at the current inputs, collective and integrated vector (as
+    /// [`EndOfStepRates::matches`], without building the vector).
+    fn end_rates_hold(&self, end: &EndOfStepRates) -> bool {
+        let n = self.states.len();
+        let same = |a: f64, b: f64| a.to_bits() == b.to_bits();
+        end.inputs.bits() == self.inputs.bits()
+            && same(end.collective, self.collective_used)
+            && end.integrated.len() == self.integrated_len()
+            && end.integrated[..n]
+                .iter()
+                .zip(&self.states)
+                .all(|(&a, &b)| same(a, b))
+            && (!self.options.heave_dynamics
+                || (same(end.integrated[n], self.height)
+                    && same(end.integrated[n + 1], self.climb_rate)))
     }
 
     /// Length of the integrated vector: the inflow states, then height and climb rate with heave.
@@ -1334,23 +1400,26 @@ impl Simulation {
         }
     }
 
-    /// State rates (and heave rates) at these states, with the rotor loads they come from.
+    /// State rates (and heave rates) at these states, with the rotor loads they come from;
+    /// returns the coupled flows they were evaluated with.
     fn rates(
         &self,
         op: &OperatingPoint,
         states: &[f64],
         rates: &mut [f64],
         loads: &mut [RotorLoads; MAX_ROTORS],
-    ) {
+    ) -> Flows {
         let n = states.len();
         let loads = &mut loads[..self.model.rotor_count()];
-        self.model
-            .state_rates(op, &self.controls(), states, loads, &mut rates[..n]);
+        let flows =
+            self.model
+                .state_rates_with_flows(op, &self.controls(), states, loads, &mut rates[..n]);
         if self.options.heave_dynamics {
             let mass = self.inputs.weight / STANDARD_GRAVITY;
             rates[n] = op.condition.climb_rate;
             rates[n + 1] = (self.model.vertical_force(op, loads) - op.required_lift) / mass;
         }
+        flows
     }
 
     /// Outputs at the current states, with the state rates evaluated there (they start the next
@@ -1363,14 +1432,17 @@ impl Simulation {
             collective: self.collective_used,
             integrated: Vec::new(),
             rates: Vec::new(),
+            fastest_rate: 0.0,
         });
         let len = self.integrated_len();
         end.integrated.resize(len, 0.0);
         self.integrated_into(&mut end.integrated);
         end.rates.resize(len, 0.0);
         let mut coefficients = [RotorLoads::default(); MAX_ROTORS];
-        self.rates(op, &end.integrated[..n], &mut end.rates, &mut coefficients);
-        let flows = self.model.coupled_flows(op, &self.states);
+        // The flows of the rates are those at the current states: computed once, for the rates,
+        // the sub-step size of the next step and the dimensional loads.
+        let flows = self.rates(op, &end.integrated[..n], &mut end.rates, &mut coefficients);
+        end.fastest_rate = self.model.fastest_rate_with_flows(op, &self.states, &flows);
         let loads = self.model.dimensional(
             op,
             &self.states,

@@ -8,6 +8,7 @@
 
 use super::RotorGrid;
 use crate::aircraft::DragPolar;
+use crate::effects::hooks::{ActiveSection, SectionCoefficients, SectionState};
 
 /// Where the induced inflow λ_i(r, ψ) seen by the blade elements comes from.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -278,39 +279,94 @@ fn sweep<const HUB_FORCES: bool, F: Fn(usize, f64, usize, f64, f64) -> f64>(
     let section = &input.section;
     let drag_rise = section.compressibility.is_some() || section.stall_drag.is_some();
     let radial = section.radial_flow_drag && input.advance_ratio != 0.0;
+    // Effects' section hooks (`crate::effects::hooks`): one more copy, with the calls per element.
+    if let Some(hooks) = crate::effects::hooks::active_section() {
+        return sweep_hooked::<HUB_FORCES, F>(
+            grid,
+            input,
+            lift_out,
+            axisymmetric_field,
+            cost,
+            induced,
+            &hooks,
+            radial,
+        );
+    }
     match (drag_rise, radial) {
-        (false, false) => sweep_with::<false, false, HUB_FORCES>(
+        (false, false) => sweep_with::<false, false, HUB_FORCES, false>(
             grid,
             input,
             lift_out,
             axisymmetric_field,
             cost,
             induced,
+            None,
         ),
-        (true, false) => sweep_with::<true, false, HUB_FORCES>(
+        (true, false) => sweep_with::<true, false, HUB_FORCES, false>(
             grid,
             input,
             lift_out,
             axisymmetric_field,
             cost,
             induced,
+            None,
         ),
-        (false, true) => sweep_with::<false, true, HUB_FORCES>(
+        (false, true) => sweep_with::<false, true, HUB_FORCES, false>(
             grid,
             input,
             lift_out,
             axisymmetric_field,
             cost,
             induced,
+            None,
         ),
-        (true, true) => sweep_with::<true, true, HUB_FORCES>(
+        (true, true) => sweep_with::<true, true, HUB_FORCES, false>(
             grid,
             input,
             lift_out,
             axisymmetric_field,
             cost,
             induced,
+            None,
         ),
+    }
+}
+
+/// The sweep with the section hooks: out of line, so that the plain loops, inlined into
+/// `evaluate_impl`, compile as they do without hooks.
+#[inline(never)]
+#[allow(clippy::too_many_arguments)]
+fn sweep_hooked<const HUB_FORCES: bool, F: Fn(usize, f64, usize, f64, f64) -> f64>(
+    grid: &RotorGrid,
+    input: &BladeElementInput,
+    lift_out: Option<&mut [f64]>,
+    axisymmetric_field: bool,
+    cost: u64,
+    induced: F,
+    hooks: &ActiveSection,
+    radial: bool,
+) -> (RotorLoads, HubForces) {
+    let hooks = Some(hooks);
+    if radial {
+        sweep_with::<true, true, HUB_FORCES, true>(
+            grid,
+            input,
+            lift_out,
+            axisymmetric_field,
+            cost,
+            induced,
+            hooks,
+        )
+    } else {
+        sweep_with::<true, false, HUB_FORCES, true>(
+            grid,
+            input,
+            lift_out,
+            axisymmetric_field,
+            cost,
+            induced,
+            hooks,
+        )
     }
 }
 
@@ -336,11 +392,13 @@ const fn sum_count(hub_forces: bool) -> usize {
 
 /// `N` adjacent elements at one azimuth, without branches (reverse flow is a select).
 #[inline(always)]
+#[allow(clippy::too_many_arguments)]
 fn element_block<
     const N: usize,
     const DRAG_RISE: bool,
     const RADIAL: bool,
     const HUB_FORCES: bool,
+    const HOOKED: bool,
 >(
     input: &BladeElementInput,
     azimuth: &AzimuthTerms,
@@ -349,6 +407,7 @@ fn element_block<
     half_sigma_dr: &[f64; N],
     lift_weight: &[f64; N],
     lambda_i: &[f64; N],
+    hooked: Option<(&ActiveSection, &[f64; N])>,
 ) -> Contributions<N> {
     let section = &input.section;
     let mut c = [[0.0; N]; 8];
@@ -365,7 +424,24 @@ fn element_block<
         } else {
             section.polar.cd(alpha)
         };
-        let cl = lift_weight[l] * section.lift(alpha);
+        let (cl, cd) = match hooked {
+            Some((hooks, chord)) if HOOKED => {
+                let state = SectionState {
+                    radius: r,
+                    alpha,
+                    mach: section.tip_mach * u,
+                    reynolds: hooks.reynolds_unit * u * chord[l],
+                };
+                let mut c = SectionCoefficients {
+                    lift: section.lift(alpha),
+                    drag: cd,
+                };
+                hooks.adjust(&state, &mut c);
+                (c.lift, c.drag)
+            }
+            _ => (section.lift(alpha), cd),
+        };
+        let cl = lift_weight[l] * cl;
         // Reverse-flow region: no useful lift, profile drag only.
         let forward = u_t > 1e-6;
         let cl = if forward { cl } else { 0.0 };
@@ -413,15 +489,21 @@ fn add_lanes<const N: usize, const HUB_FORCES: bool>(
     }
 }
 
-/// `sweep` for one choice of drag model.
+/// `sweep` for one choice of drag model (and the section hooks, when `HOOKED`).
 #[inline(always)]
-fn sweep_with<const DRAG_RISE: bool, const RADIAL: bool, const HUB_FORCES: bool>(
+fn sweep_with<
+    const DRAG_RISE: bool,
+    const RADIAL: bool,
+    const HUB_FORCES: bool,
+    const HOOKED: bool,
+>(
     grid: &RotorGrid,
     input: &BladeElementInput,
     mut lift_out: Option<&mut [f64]>,
     axisymmetric_field: bool,
     cost: u64,
     induced: impl Fn(usize, f64, usize, f64, f64) -> f64,
+    hooks: Option<&ActiveSection>,
 ) -> (RotorLoads, HubForces) {
     let flapping = input.flapping.unwrap_or_default();
     let flaps = flapping.cosine != 0.0 || flapping.sine != 0.0;
@@ -462,6 +544,9 @@ fn sweep_with<const DRAG_RISE: bool, const RADIAL: bool, const HUB_FORCES: bool>
         .find(|&i| lift_weight(i) == 1.0)
         .map_or(0, |i| i + 1);
     let full_blocks = full_lift / LANES;
+    // Chord c/R at a station (the section hooks' Reynolds number): N c/(πR) is the solidity.
+    let chord_over_radius =
+        |i: usize| grid.local_solidity[i] * std::f64::consts::PI / f64::from(grid.blade_count);
     let blocks = radial.div_ceil(LANES);
     let mut loads = RotorLoads::default();
     let mut hub = HubForces::default();
@@ -498,7 +583,12 @@ fn sweep_with<const DRAG_RISE: bool, const RADIAL: bool, const HUB_FORCES: bool>
             let i = b * LANES;
             let r: &[f64; LANES] = r[i..i + LANES].try_into().unwrap();
             let lambda_i = std::array::from_fn(|l| induced(k, r[l], i + l, sin_psi, cos_psi));
-            let c = element_block::<LANES, DRAG_RISE, RADIAL, HUB_FORCES>(
+            let chord = if HOOKED {
+                hooks.map(|h| (h, std::array::from_fn(|l| chord_over_radius(i + l))))
+            } else {
+                None
+            };
+            let c = element_block::<LANES, DRAG_RISE, RADIAL, HUB_FORCES, HOOKED>(
                 input,
                 &azimuth,
                 r,
@@ -506,6 +596,7 @@ fn sweep_with<const DRAG_RISE: bool, const RADIAL: bool, const HUB_FORCES: bool>
                 half_sigma_dr[i..i + LANES].try_into().unwrap(),
                 &[1.0; LANES],
                 &lambda_i,
+                chord.as_ref().map(|(h, c)| (*h, c)),
             );
             add_lanes::<LANES, HUB_FORCES>(&mut sums, &c);
             if let Some(row) = out_row.as_deref_mut() {
@@ -518,7 +609,12 @@ fn sweep_with<const DRAG_RISE: bool, const RADIAL: bool, const HUB_FORCES: bool>
             let i = b * LANES;
             let station = |l: usize| (i + l).min(radial - 1);
             let r = std::array::from_fn(|l| r[station(l)]);
-            let c = element_block::<LANES, DRAG_RISE, RADIAL, HUB_FORCES>(
+            let chord = if HOOKED {
+                hooks.map(|h| (h, std::array::from_fn(|l| chord_over_radius(station(l)))))
+            } else {
+                None
+            };
+            let c = element_block::<LANES, DRAG_RISE, RADIAL, HUB_FORCES, HOOKED>(
                 input,
                 &azimuth,
                 &r,
@@ -532,6 +628,7 @@ fn sweep_with<const DRAG_RISE: bool, const RADIAL: bool, const HUB_FORCES: bool>
                 }),
                 &std::array::from_fn(|l| lift_weight(station(l))),
                 &std::array::from_fn(|l| induced(k, r[l], station(l), sin_psi, cos_psi)),
+                chord.as_ref().map(|(h, c)| (*h, c)),
             );
             add_lanes::<LANES, HUB_FORCES>(&mut sums, &c);
             if let Some(row) = out_row.as_deref_mut() {
@@ -801,5 +898,62 @@ mod tests {
         let loads = evaluate(&grid, &input, None);
         assert!(loads.moment_sine > 0.0 && loads.thrust > 0.0);
         assert!(loads.power_profile > 0.0 && loads.power_induced > 0.0);
+    }
+    /// The drag rises as section hooks give the kernel's built-in drag rises bit for bit: hover
+    /// and forward flight, with and without hub forces and the yawed-flow drag.
+    #[test]
+    fn drag_rise_hooks_equal_the_built_in_drag_rise_bit_for_bit() {
+        use crate::effects::SectionHook;
+        use crate::effects::compressibility::DragDivergence;
+        use crate::effects::hooks::SectionGuard;
+        use crate::effects::profile_drag_rise::DragRise;
+        use std::sync::Arc;
+        let grid = RotorGrid::new(&rotor(-8.0), 17, 24);
+        let hooks: Vec<Arc<dyn SectionHook>> = vec![
+            Arc::new(DragDivergence {
+                mach_dd: 0.7,
+                coefficient: 12.5,
+                exponent: 3.0,
+            }),
+            Arc::new(DragRise {
+                extra_quadratic: 0.3,
+                onset: 0.12,
+                coefficient: 30.0,
+            }),
+        ];
+        for (mu, radial) in [(0.0, false), (0.3, false), (0.3, true)] {
+            let mut input = hover_input(InducedField::Harmonic {
+                mean: 0.03,
+                sine: 0.01,
+                cosine: 0.02,
+            });
+            input.advance_ratio = mu;
+            input.cyclic_sine = -0.05;
+            input.lift_cutoff = 0.97;
+            input.section.tip_mach = 0.8;
+            input.section.radial_flow_drag = radial;
+            let mut built_in = input;
+            built_in.section.compressibility = Some((0.7, 12.5, 3.0));
+            built_in.section.stall_drag = Some((0.3, 0.12, 30.0));
+            let expected = evaluate_with_hub_forces(&grid, &built_in, None);
+            let plain = evaluate_with_hub_forces(&grid, &input, None);
+            let _guard = SectionGuard::install(&hooks, 1e6);
+            let hooked = evaluate_with_hub_forces(&grid, &input, None);
+            assert_eq!(hooked, expected, "μ {mu}, radial {radial}");
+            assert_eq!(evaluate(&grid, &input, None), expected.0);
+            assert!(plain.0.power_profile < expected.0.power_profile);
+        }
+        // The guard gone, the plain kernel again.
+        let input = hover_input(InducedField::Harmonic {
+            mean: 0.03,
+            sine: 0.0,
+            cosine: 0.0,
+        });
+        let before = evaluate(&grid, &input, None);
+        {
+            let _guard = SectionGuard::install(&hooks, 1e6);
+            assert_ne!(evaluate(&grid, &input, None), before);
+        }
+        assert_eq!(evaluate(&grid, &input, None), before);
     }
 }

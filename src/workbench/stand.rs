@@ -139,6 +139,30 @@ pub const STAND_QUANTITIES: [StandQuantity; 12] = [
 ];
 
 impl StandQuantity {
+    /// The measured value of this quantity at a point, if the point measures it.
+    pub fn measured_at(&self, point: &TestPoint) -> Option<f64> {
+        (self.measured)(point)
+    }
+
+    /// The model's value of this quantity from the totals of its setting.
+    pub fn predicted_from(&self, totals: &RotorTotals) -> f64 {
+        (self.predicted)(totals)
+    }
+
+    /// The totals of a prediction this quantity reads (at the collective or at the thrust).
+    pub fn totals_of<'a>(&self, prediction: &'a StandPrediction) -> Option<&'a RotorTotals> {
+        match self.setting {
+            Setting::Collective => prediction.at_collective.as_ref(),
+            Setting::Thrust => prediction.at_thrust.as_ref(),
+        }
+    }
+
+    /// A figure of merit is computed from C_T and C_P, not measured on its own: it is reported,
+    /// but not fitted beside them (it would count the same measurements twice).
+    pub fn is_derived(&self) -> bool {
+        self.key.starts_with("figure_of_merit")
+    }
+
     /// "C_T at the measured collective and rotor speed", for people.
     pub fn description(&self) -> String {
         let what = match self.key.trim_end_matches("_at_thrust") {
@@ -435,8 +459,59 @@ impl Serialize for StandComparison {
     }
 }
 
+/// The points of a set whose text column `column` reads `value` (one rotor of a file that holds
+/// several), conditions and groupings kept aligned.
+pub fn select_rows(
+    set: &MeasurementSet,
+    column: &str,
+    value: &str,
+) -> Result<MeasurementSet, String> {
+    let grouping = set
+        .groupings
+        .iter()
+        .find(|g| g.name.eq_ignore_ascii_case(column))
+        .ok_or_else(|| {
+            let known: Vec<&str> = set.groupings.iter().map(|g| g.name.as_str()).collect();
+            format!(
+                "{}: no text column '{column}' to select rows by (text columns: {})",
+                set.file,
+                known.join(", ")
+            )
+        })?;
+    let keep: Vec<bool> = grouping.values.iter().map(|v| v == value).collect();
+    if !keep.iter().any(|k| *k) {
+        let mut seen: Vec<&str> = Vec::new();
+        for v in &grouping.values {
+            if !seen.contains(&v.as_str()) {
+                seen.push(v);
+            }
+        }
+        return Err(format!(
+            "{}: no row has {column} = {value} (values: {})",
+            set.file,
+            seen.join(", ")
+        ));
+    }
+    let pick = |n: usize| (0..n).filter(|&i| keep[i]);
+    let mut out = set.clone();
+    out.points = pick(set.points.len())
+        .map(|i| set.points[i].clone())
+        .collect();
+    for c in &mut out.conditions {
+        c.values = pick(c.values.len()).map(|i| c.values[i]).collect();
+    }
+    for g in &mut out.groupings {
+        g.values = pick(g.values.len()).map(|i| g.values[i].clone()).collect();
+    }
+    out.notes.push(format!(
+        "rows with {column} = {value} only ({} points)",
+        out.points.len()
+    ));
+    Ok(out)
+}
+
 /// Effects of an aircraft in flight that a rotor on a stand does not have.
-const NOT_ON_A_STAND: [(&str, &str); 3] = [
+pub(crate) const NOT_ON_A_STAND: [(&str, &str); 3] = [
     ("tail_rotor", "a stand has no tail rotor"),
     ("download", "a stand has no fuselage under the rotor"),
     (
