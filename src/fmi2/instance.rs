@@ -138,6 +138,54 @@ impl RowIndex {
     }
 }
 
+/// A Real row's write checks: the set phases it may be written in (one bit per [`SetPhase`]) and
+/// its range (±∞ where the table gives none). Non-Real rows may never be written as Real.
+#[derive(Debug, Clone, Copy)]
+struct RealWrite {
+    phases: u8,
+    min: f64,
+    max: f64,
+}
+
+impl RealWrite {
+    fn new(variable: &Variable) -> RealWrite {
+        let Value::Real { min, max, .. } = variable.value else {
+            return RealWrite {
+                phases: 0,
+                min: 0.0,
+                max: 0.0,
+            };
+        };
+        let phases = [
+            SetPhase::BeforeInitialization,
+            SetPhase::Initialization,
+            SetPhase::Simulation,
+        ]
+        .into_iter()
+        .filter(|&phase| variable.settable(phase))
+        .fold(0, |bits, phase| bits | phase_bit(phase));
+        RealWrite {
+            phases,
+            min: min.unwrap_or(f64::NEG_INFINITY),
+            max: max.unwrap_or(f64::INFINITY),
+        }
+    }
+
+    /// Whether `value` passes every check [`Instance::set_real`] makes (finite, in range, the
+    /// phase allows it); false for NaN since NaN compares false.
+    fn accepts(&self, phase: u8, value: f64) -> bool {
+        self.phases & phase != 0 && value.is_finite() && value >= self.min && value <= self.max
+    }
+}
+
+fn phase_bit(phase: SetPhase) -> u8 {
+    match phase {
+        SetPhase::BeforeInitialization => 1,
+        SetPhase::Initialization => 2,
+        SetPhase::Simulation => 4,
+    }
+}
+
 /// An FMU state as fmi2GetFMUstate hands it out (boxed; the importer only sees the pointer).
 #[derive(Debug, Clone)]
 pub struct SavedState {
@@ -161,6 +209,9 @@ pub struct Instance<M: Fmi2Model> {
     model: M,
     /// (type, value reference) → row of the variable table.
     rows: RowIndex,
+    /// Per row, what fmi2SetReal checks, in a form the common case tests without branching on
+    /// enums (a refused write goes the slow way, which words the reason).
+    real_writes: Vec<RealWrite>,
     /// Addresses of the FMU states this instance handed out and has not freed.
     pub saved_states: HashSet<usize>,
 }
@@ -188,6 +239,7 @@ impl<M: Fmi2Model> Instance<M> {
             ));
         }
         let rows = RowIndex::new(&model.info().variables);
+        let real_writes = model.info().variables.iter().map(RealWrite::new).collect();
         Ok(Instance {
             sink,
             state: State::Instantiated,
@@ -197,6 +249,7 @@ impl<M: Fmi2Model> Instance<M> {
             guid,
             model,
             rows,
+            real_writes,
             saved_states: HashSet::new(),
         })
     }
@@ -358,11 +411,6 @@ impl<M: Fmi2Model> Instance<M> {
         self.time
     }
 
-    fn variable(&self, base_type: BaseType, value_reference: u32) -> Option<&Variable> {
-        let row = self.rows.get(base_type, value_reference)?;
-        Some(&self.model.info().variables[row])
-    }
-
     /// Looks every reference up first, so a bad one anywhere leaves all values untouched.
     fn rows_for(
         &mut self,
@@ -372,7 +420,7 @@ impl<M: Fmi2Model> Instance<M> {
     ) -> Result<(), Fmi2Status> {
         match references
             .iter()
-            .find(|&&vr| self.variable(base_type, vr).is_none())
+            .find(|&&vr| self.rows.get(base_type, vr).is_none())
         {
             None => Ok(()),
             Some(vr) => Err(self.refuse(&format!(
@@ -488,6 +536,36 @@ impl<M: Fmi2Model> Instance<M> {
     /// Checks every value before writing any, so a refused call leaves all values as they were
     /// (short of the model itself refusing one part-way).
     pub fn set_real(&mut self, references: &[u32], values: &[f64]) -> Fmi2Status {
+        // The common call (a few accepted values) is checked against the precomputed table with
+        // its rows kept on the stack; anything refused, or a long call, takes the path that
+        // words the reason.
+        const ROWS_ON_STACK: usize = 16;
+        let mut rows = [0usize; ROWS_ON_STACK];
+        let phase = phase_bit(self.set_phase());
+        let accepted = references.len() <= ROWS_ON_STACK
+            && (references.iter().zip(values).zip(rows.iter_mut())).all(|((&vr, &value), row)| {
+                match self.rows.get(BaseType::Real, vr) {
+                    Some(found) if self.real_writes[found].accepts(phase, value) => {
+                        *row = found;
+                        true
+                    }
+                    _ => false,
+                }
+            });
+        if !accepted {
+            return self.set_real_checked(references, values);
+        }
+        for ((&vr, &value), &row) in references.iter().zip(values).zip(&rows) {
+            if let Err(reason) = self.model.set_real(vr, value) {
+                let message = format!("fmi2SetReal: {}: {reason}", self.name_of(row));
+                return self.refuse(&message);
+            }
+        }
+        Fmi2Status::Ok
+    }
+
+    /// [`Instance::set_real`] one check at a time, naming the first value refused.
+    fn set_real_checked(&mut self, references: &[u32], values: &[f64]) -> Fmi2Status {
         for (&vr, &value) in references.iter().zip(values) {
             let row = match self.writable("fmi2SetReal", BaseType::Real, vr) {
                 Ok(row) => row,
