@@ -385,6 +385,9 @@ struct EndOfStepRates {
     /// [`Rotorcraft::fastest_rate`] there, from the same coupled flows (sets the next step's
     /// sub-steps when nothing changed).
     fastest_rate: f64,
+    /// The per-rotor outputs the step before last reported, refilled by the next outputs (so
+    /// a step allocates nothing for them).
+    spare_rotor_outputs: Vec<RotorOutputs>,
 }
 
 impl EndOfStepRates {
@@ -822,11 +825,11 @@ impl Simulation {
         envelope
             .check_states(&self.states, self.model.states_per_rotor())
             .map_err(outside)?;
-        let (outputs, end) = self.evaluate_outputs(op);
+        let (outputs, mut end) = self.evaluate_outputs(op);
         envelope
             .check_outputs(&outputs)
             .map_err(|reason| outside(with_cause(reason)))?;
-        self.outputs = outputs;
+        end.spare_rotor_outputs = std::mem::replace(&mut self.outputs, outputs).rotors;
         self.end_rates = Some(end);
         Ok(())
     }
@@ -1221,6 +1224,7 @@ impl Simulation {
             integrated: Vec::new(),
             rates: Vec::new(),
             fastest_rate: 0.0,
+            spare_rotor_outputs: Vec::new(),
         });
         let len = self.integrated_len();
         end.integrated.resize(len, 0.0);
@@ -1239,12 +1243,13 @@ impl Simulation {
         );
         end.inputs = self.inputs;
         end.collective = self.collective_used;
-        let mut outputs = outputs_from(
+        let mut outputs = outputs_reusing(
             &self.model,
             op,
             &loads,
             self.collective_used,
             self.inputs.weight,
+            std::mem::take(&mut end.spare_rotor_outputs),
         );
         if self.options.heave_dynamics {
             outputs.climb_rate = self.climb_rate;
@@ -1287,6 +1292,30 @@ pub fn outputs_from(
     collective: f64,
     weight: f64,
 ) -> SimulationOutputs {
+    outputs_reusing(model, op, loads, collective, weight, Vec::new())
+}
+
+/// [`outputs_from`], with the per-rotor outputs written into `rotors` (cleared first), so a
+/// caller that keeps the previous outputs' vector allocates nothing.
+fn outputs_reusing(
+    model: &Rotorcraft,
+    op: &OperatingPoint,
+    loads: &AircraftLoads,
+    collective: f64,
+    weight: f64,
+    mut rotors: Vec<RotorOutputs>,
+) -> SimulationOutputs {
+    rotors.clear();
+    rotors.extend(loads.rotors.iter().map(|r| RotorOutputs {
+        thrust: r.thrust,
+        power: r.power,
+        torque: r.torque,
+        lambda0: r.inflow[0],
+        lambda_s: r.inflow[1],
+        lambda_c: r.inflow[2],
+        hub_roll_moment: r.hub_roll_moment,
+        hub_pitch_moment: r.hub_pitch_moment,
+    }));
     let first = &loads.rotors[0];
     let rho = op.condition.air.density;
     let ideal: f64 = loads
@@ -1324,20 +1353,7 @@ pub fn outputs_from(
         vertical_acceleration: (loads.vertical_force - op.required_lift) / mass,
         climb_rate: op.condition.climb_rate,
         height_above_ground: op.condition.wheel_height.unwrap_or(f64::INFINITY),
-        rotors: loads
-            .rotors
-            .iter()
-            .map(|r| RotorOutputs {
-                thrust: r.thrust,
-                power: r.power,
-                torque: r.torque,
-                lambda0: r.inflow[0],
-                lambda_s: r.inflow[1],
-                lambda_c: r.inflow[2],
-                hub_roll_moment: r.hub_roll_moment,
-                hub_pitch_moment: r.hub_pitch_moment,
-            })
-            .collect(),
+        rotors,
     }
 }
 

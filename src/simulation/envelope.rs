@@ -202,6 +202,59 @@ impl Envelope {
 
     /// The first output outside its bound or not finite, as a message.
     pub fn check_outputs(&self, o: &SimulationOutputs) -> Result<(), String> {
+        // Every step checks its outputs: test them all at once without names, and word the
+        // reason (the first output refused) only when one is.
+        if self.outputs_inside(o) {
+            Ok(())
+        } else {
+            self.first_output_outside(o)
+        }
+    }
+
+    /// Whether every output passes [`Self::first_output_outside`]'s checks (non-short-circuit
+    /// `&`, so the compares do not branch).
+    fn outputs_inside(&self, o: &SimulationOutputs) -> bool {
+        let within = |value: f64, bound: f64| value.abs() <= bound; // false for NaN
+        let first = &self.rotors[0];
+        let total_moment: f64 = self.rotors.iter().map(|r| r.moment).sum();
+        let collective = COLLECTIVE.0.abs().max(COLLECTIVE.1);
+        let mut inside = within(o.power, self.engine_power)
+            & within(o.power_induced, self.rotor_power)
+            & within(o.power_profile, self.rotor_power)
+            & within(o.power_tail_rotor, self.tail_rotor_power)
+            & within(o.power_losses, self.engine_power)
+            & within(o.torque, total_moment)
+            & within(o.thrust, self.thrust)
+            & within(o.lambda0, first.inflow)
+            & within(o.lambda_s, first.inflow)
+            & within(o.lambda_c, first.inflow)
+            & within(o.induced_velocity, first.velocity)
+            & within(o.thrust_coefficient, first.coefficient)
+            & within(o.power_coefficient, first.coefficient)
+            & within(o.vertical_acceleration, self.vertical_acceleration)
+            & within(o.hub_roll_moment, total_moment)
+            & within(o.hub_pitch_moment, total_moment)
+            & within(o.collective_used, collective)
+            & o.figure_of_merit.is_finite()
+            & o.air_density.is_finite()
+            & o.climb_rate.is_finite()
+            & o.height_above_ground.is_finite()
+            & (o.rotors.len() == self.rotor_count);
+        for (r, b) in o.rotors.iter().zip(&self.rotors) {
+            inside &= within(r.thrust, b.thrust)
+                & within(r.power, b.power)
+                & within(r.torque, b.moment)
+                & within(r.lambda0, b.inflow)
+                & within(r.lambda_s, b.inflow)
+                & within(r.lambda_c, b.inflow)
+                & within(r.hub_roll_moment, b.moment)
+                & within(r.hub_pitch_moment, b.moment);
+        }
+        inside
+    }
+
+    /// The checks of [`Self::check_outputs`] one at a time, naming the first output refused.
+    fn first_output_outside(&self, o: &SimulationOutputs) -> Result<(), String> {
         let first = &self.rotors[0];
         let bounded = [
             ("power", o.power, self.engine_power),
