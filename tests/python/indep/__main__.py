@@ -29,8 +29,16 @@ def generate(args):
         entry["noise_free_file"] = f"noise_free/{data_set.file}"
         entries.append(entry)
     datasets.write_manifest(out, entries)
-    (out / "README.md").write_text(readme.render(entries))
-    print(f"{len(entries)} sets (and their noise-free twins) in {out}", file=sys.stderr)
+    level_entries = []
+    for data_set in datasets.LEVEL_SETS:
+        log, result = datasets.level_truth(data_set)
+        datasets.write_level_set(data_set, out, result=result, log=log)
+        datasets.write_level_set(data_set, out / "noise_free", noise=False, result=result, log=log)
+        level_entries.append(datasets.level_manifest_entry(data_set))
+    datasets.write_level_manifest(out, level_entries)
+    (out / "README.md").write_text(readme.render(entries, level_entries))
+    print(f"{len(entries)} hover and {len(level_entries)} level-flight sets (and their noise-free twins) in {out}",
+          file=sys.stderr)
 
 
 def replicate(args):

@@ -28,6 +28,7 @@ class Rotor:
     rotor_speed: float  # rad/s
     hub_height: float  # m above the wheels
     shaft_cant: float  # rad, thrust tilted from the vertical
+    lock_number: float = 8.0  # γ = ρacR⁴/I_b, sets the coning in forward flight (level.py)
 
     @property
     def tip_speed(self):
@@ -62,6 +63,7 @@ class Aircraft:
     drivetrain_efficiency: float
     auxiliary_power: float  # W
     effects: dict  # the file's [effects] table, as written
+    flat_plate_area: float = 0.0  # m², fuselage drag D = ½ρV²f (level.py)
 
     @property
     def is_twin(self):
@@ -101,6 +103,7 @@ def load(path):
                 rotor_speed=float(need(entry, "rotor_speed_rpm", where)) * 2.0 * math.pi / 60.0,
                 hub_height=float(hub[2]),
                 shaft_cant=math.radians(float(entry.get("shaft_cant_deg", 0.0))),
+                lock_number=float(entry.get("lock_number", 8.0)),
             )
         )
     if len(rotors) not in (1, 2):
@@ -127,4 +130,5 @@ def load(path):
         drivetrain_efficiency=float(drivetrain.get("efficiency", 1.0)),
         auxiliary_power=float(drivetrain.get("auxiliary_power", 0.0)),
         effects=table.get("effects", {}),
+        flat_plate_area=float(table.get("fuselage", {}).get("flat_plate_area", 0.0)),
     )

@@ -261,3 +261,104 @@ def write_manifest(folder, entries):
     with open(Path(folder) / "manifest.json", "w") as handle:
         json.dump({"generator": "tests/python/indep", "sets": entries}, handle, indent=1, ensure_ascii=False)
         handle.write("\n")
+
+
+# ---- Level flight (level.py): power against airspeed, single main rotor aircraft only.
+
+# Two of the hover sites, three gross weights, 20 … 120 kt in 20-kt steps (one speed sweep per
+# weight, fuel burning between points), as a level-flight performance campaign flies them.
+LEVEL_SITES = [("kocaeli", 0.0, 24.0), ("erzurum", 5700.0, 9.0)]
+LEVEL_MASSES = [4800.0, 5500.0, 6200.0]
+LEVEL_SPEEDS_KT = [20.0, 40.0, 60.0, 80.0, 100.0, 120.0]
+LEVEL_CONDITIONS_SEED = 6251
+# The level base: BARE leaves the file's parasite_drag and radial_flow_drag on.
+LEVEL_BASE = BARE
+
+
+@dataclass(frozen=True)
+class LevelSet:
+    name: str
+    kind: str  # null | single
+    flat_plate_area: float | None  # m²; None: the aircraft file's
+    expected: tuple
+    base_effects: str
+    seed: int
+    description: str
+    aircraft: str = T625
+    power_noise: float = 0.01
+    power_decimals: int = 1
+
+    @property
+    def file(self):
+        return f"{self.name}.csv"
+
+
+LEVEL_SETS = [
+    LevelSet("t625_level_null", "null", None, (), LEVEL_BASE, 3001,
+             "nothing hidden: the file's flat-plate area (1.8 m²), isolated main rotor, shaft power"),
+    LevelSet("t625_level_parasite", "single", 2.6, (Expect("parasite_drag", (), {"flat_plate_area": 2.6}),),
+             LEVEL_BASE + ",-parasite_drag", 3002,
+             "flat-plate area 2.6 m² (the file says 1.8); the base has no fuselage drag"),
+]
+
+
+def level_by_name(name):
+    for data_set in LEVEL_SETS:
+        if data_set.name == name:
+            return data_set
+    raise ValueError(f"no level-flight set `{name}`; known: {', '.join(s.name for s in LEVEL_SETS)}")
+
+
+def level_campaign():
+    return logs.level_campaign(LEVEL_SITES, LEVEL_MASSES, LEVEL_SPEEDS_KT, LEVEL_CONDITIONS_SEED)
+
+
+def level_truth(data_set, log=None):
+    """Noise-free level-flight result at the set's conditions."""
+    from . import level
+
+    log = level_campaign() if log is None else log
+    craft = aircraft_file.load(REPO / data_set.aircraft)
+    return log, level.trim(craft, HiddenEffects(), log.conditions(), flat_plate_area=data_set.flat_plate_area)
+
+
+def write_level_set(data_set, folder, *, noise=True, seed=None, result=None, log=None):
+    if result is None:
+        log, result = level_truth(data_set, log)
+    if noise:
+        power, _ = logs.measure(result.engine_power, result.collective, data_set.power_noise, 0.0,
+                                data_set.seed if seed is None else seed)
+    else:
+        power = result.engine_power / 1000.0
+    path = Path(folder) / data_set.file
+    logs.write_level(path, log, power, power_decimals=data_set.power_decimals)
+    return path
+
+
+def level_manifest_entry(data_set):
+    craft = aircraft_file.load(REPO / data_set.aircraft)
+    return {
+        "name": data_set.name,
+        "file": data_set.file,
+        "noise_free_file": f"noise_free/{data_set.file}",
+        "kind": data_set.kind,
+        "aircraft": data_set.aircraft,
+        "base_effects": data_set.base_effects,
+        "hidden": "none" if data_set.flat_plate_area is None else f"flat_plate_area={data_set.flat_plate_area:g}",
+        "file_flat_plate_area": craft.flat_plate_area,
+        "expected": [
+            {"effect": e.effect, "forms": list(e.forms), "form": e.form_label, "parameters": e.parameters,
+             "forms_match": e.forms_match}
+            for e in data_set.expected
+        ],
+        "power_noise": data_set.power_noise,
+        "seed": data_set.seed,
+        "conditions_seed": LEVEL_CONDITIONS_SEED,
+        "description": data_set.description,
+    }
+
+
+def write_level_manifest(folder, entries):
+    with open(Path(folder) / "level_manifest.json", "w") as handle:
+        json.dump({"generator": "tests/python/indep (level.py)", "sets": entries}, handle, indent=1, ensure_ascii=False)
+        handle.write("\n")

@@ -155,3 +155,57 @@ def read_conditions(path):
         wheel_height_ft=column("wheel_height", "ft") if "wheel_height" in columns else None,
         mass_decimals=2,
     )
+
+
+@dataclass(frozen=True)
+class LevelLog:
+    """Level-flight test points as logged (ft, degC, kg, kt), rounded as written."""
+
+    site: tuple
+    pressure_altitude_ft: np.ndarray
+    oat_degc: np.ndarray
+    mass_kg: np.ndarray
+    airspeed_kt: np.ndarray
+
+    def __len__(self):
+        return len(self.site)
+
+    def conditions(self):
+        from .level import KNOT, LevelConditions
+
+        return LevelConditions(
+            pressure_altitude=self.pressure_altitude_ft * FEET,
+            oat=self.oat_degc + KELVIN,
+            mass=np.asarray(self.mass_kg, dtype=float),
+            airspeed=self.airspeed_kt * KNOT,
+        )
+
+
+def level_campaign(sites, masses, speeds_kt, seed, *, fuel_burn_kg=8.0):
+    """A level-flight speed sweep at each site and gross weight (fuel burns between points).
+    Conditions scatter as logged ones do (altimetry ±15 ft, OAT ±1.2 °C, weight ±2 kg, true
+    airspeed ±0.5 kt), from `seed`."""
+    rng = np.random.default_rng(seed)
+    rows = [(site, altitude, oat, mass - fuel_burn_kg * i, speed)
+            for site, altitude, oat in sites for mass in masses for i, speed in enumerate(speeds_kt)]
+    count = len(rows)
+    altitude = np.array([r[1] for r in rows]) + rng.normal(0.0, 15.0, count)
+    oat = np.array([r[2] for r in rows]) + rng.normal(0.0, 1.2, count)
+    mass = np.array([r[3] for r in rows]) + rng.normal(0.0, 2.0, count)
+    speed = np.array([r[4] for r in rows]) + rng.normal(0.0, 0.5, count)
+    return LevelLog(
+        site=tuple(r[0] for r in rows),
+        pressure_altitude_ft=np.maximum(np.round(altitude / 10.0) * 10.0, 0.0),
+        oat_degc=np.round(oat, 1),
+        mass_kg=np.round(mass, 0),
+        airspeed_kt=np.round(speed, 1),
+    )
+
+
+def write_level(path, log, power_kw, *, power_decimals):
+    with open(path, "w", newline="") as handle:
+        out = csv.writer(handle, lineterminator="\n")
+        out.writerow(["site [-]", "pressure_altitude [ft]", "oat [degC]", "mass [kg]", "airspeed [kt]", "power [kW]"])
+        for i in range(len(log)):
+            out.writerow([log.site[i], f"{log.pressure_altitude_ft[i]:.0f}", f"{log.oat_degc[i]:.1f}",
+                          f"{log.mass_kg[i]:.0f}", f"{log.airspeed_kt[i]:.1f}", f"{power_kw[i]:.{power_decimals}f}"])

@@ -17,7 +17,7 @@ def _sites(family):
     return ", ".join(f"{name} {alt:g} ft / {oat:g} °C" for name, alt, oat in spec.sites)
 
 
-def render(entries):
+def render(entries, level_entries=()):
     t625, dragon = datasets.FAMILIES["t625"], datasets.FAMILIES["dragon"]
     lines = [
         "# Independent-generator data sets",

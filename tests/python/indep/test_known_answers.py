@@ -247,5 +247,70 @@ class Sets(unittest.TestCase):
             self.assertAlmostEqual(entry["expected"][0]["parameters"]["kappa"], 1.02)
 
 
+class LevelFlight(unittest.TestCase):
+    """level.py: hover limit, force balance, the energy method, the data sets' columns."""
+
+    @classmethod
+    def setUpClass(cls):
+        from . import level
+
+        cls.level = level
+        cls.craft = aircraft_file.load(datasets.REPO / datasets.T625)
+
+    def conditions(self, speeds_kt, mass=5500.0):
+        n = len(speeds_kt)
+        return self.level.LevelConditions(np.zeros(n), np.full(n, 288.15), np.full(n, mass),
+                                          np.asarray(speeds_kt, dtype=float) * self.level.KNOT)
+
+    def test_level_hover_limit_is_uniform_inflow_momentum_theory(self):
+        result = self.level.trim(self.craft, hidden.HiddenEffects(), self.conditions([1e-6]))
+        thrust = 5500.0 * atmosphere.STANDARD_GRAVITY
+        rho = result.density[0]
+        ideal = thrust * math.sqrt(thrust / (2.0 * rho * self.craft.rotors[0].disc_area))
+        self.assertAlmostEqual(result.induced_power[0] / ideal, 1.0, delta=1e-6)
+        self.assertLess(abs(result.disc_tilt[0]), 1e-8)
+        self.assertLess(np.max(np.abs(result.cyclic)), 1e-6)
+
+    def test_level_force_balance_holds_at_the_trim(self):
+        level = self.level
+        speeds = [20.0, 60.0, 100.0, 120.0]
+        result = level.trim(self.craft, hidden.HiddenEffects(), self.conditions(speeds))
+        rotor = self.craft.rotors[0]
+        scale = result.density * rotor.disc_area * rotor.tip_speed**2
+        thrust, h = result.thrust_coefficient * scale, result.h_force_coefficient * scale
+        a = result.disc_tilt
+        weight = 5500.0 * atmosphere.STANDARD_GRAVITY
+        np.testing.assert_allclose(thrust * np.cos(a) - h * np.sin(a), weight, rtol=1e-9)
+        np.testing.assert_allclose(thrust * np.sin(a) - h * np.cos(a), result.drag, rtol=1e-7, atol=1e-6)
+        # The disc tilts forward by more than D/W: the rotor's own H-force adds to the drag.
+        self.assertTrue(np.all(a > np.arctan(result.drag / weight)))
+
+    def test_level_power_is_the_energy_method_for_a_constant_drag_section(self):
+        # c_d = d0 (no d2, no stall): P = T v_i + σ c_d0/8 (1 + 4.65 μ²) ρAV_T³ + D V within 0.5 %
+        # at μ ≤ 0.29 (Leishman §5.2; measured: −0.35 % at worst, at 100 kt).
+        rotor = replace(self.craft.rotors[0], drag_d2=0.0)
+        craft = replace(self.craft, rotors=(rotor,))
+        result = self.level.trim(craft, hidden.HiddenEffects(), self.conditions([40.0, 60.0, 80.0, 100.0, 120.0]))
+        profile = (result.density * rotor.disc_area * rotor.tip_speed**3 * rotor.solidity * rotor.drag_d0 / 8.0
+                   * (1.0 + 4.65 * result.advance_ratio**2))
+        energy = result.induced_power + profile + result.parasite_power
+        np.testing.assert_allclose(result.main_rotor_power, energy, rtol=5e-3)
+
+    def test_level_sets_have_an_airspeed_column_and_the_hidden_area(self):
+        committed = datasets.REPO / "tests" / "data" / "independent"
+        manifest = json.loads((committed / "level_manifest.json").read_text())
+        names = [entry["name"] for entry in manifest["sets"]]
+        self.assertEqual(names, [s.name for s in datasets.LEVEL_SETS])
+        for entry in manifest["sets"]:
+            header = (committed / entry["file"]).read_text().splitlines()[0]
+            self.assertIn("airspeed [kt]", header)
+            self.assertEqual(entry["file_flat_plate_area"], self.craft.flat_plate_area)
+        parasite = datasets.level_by_name("t625_level_parasite")
+        _, hidden_result = datasets.level_truth(parasite)
+        _, null_result = datasets.level_truth(datasets.level_by_name("t625_level_null"))
+        # Only the drag differs: D scales with f exactly.
+        np.testing.assert_allclose(hidden_result.drag / null_result.drag, 2.6 / self.craft.flat_plate_area, rtol=1e-12)
+
+
 if __name__ == "__main__":
     unittest.main()
