@@ -3,8 +3,9 @@
 //! Prandtl's F on 200 annuli, its own trim, tail rotor and hidden-effect forms; no code shared
 //! with `src/`). See `tests/data/independent/README.md` for what each set hides.
 //!
-//! - `generator_known_answers_and_committed_sets`: the generator's Python known-answer tests, and
-//!   that the committed CSVs are byte for byte what it writes.
+//! - `generator_known_answers_and_committed_sets`: the generator's Python known-answer tests
+//!   (hover and level flight), and that the committed CSVs (the level-flight sets and
+//!   `level_manifest.json` too) are byte for byte what it writes.
 //! - `base_model_form_bias_is_at_least_one_percent`: the bare base model against the noise-free
 //!   null sets; a generator within 1 % everywhere would not be independent enough.
 //! - `independent_sets_diagnosis_table`: runs `rotorfmu diagnose --json` through the CLI on every
@@ -139,6 +140,15 @@ fn generator_known_answers_and_committed_sets() {
                 && l.ends_with("... ok")
         ),
         "the committed-sets check did not run"
+    );
+    // The level-flight generator's known answers ran too (its sets are in the byte-for-byte check).
+    assert!(
+        stderr
+            .lines()
+            .filter(|l| l.starts_with("test_level_") && l.ends_with("... ok"))
+            .count()
+            >= 4,
+        "the level-flight known-answer tests did not run"
     );
     assert!(!stderr.contains("skipped"), "a generator test was skipped");
 }

@@ -113,6 +113,7 @@ def render(entries, level_entries=()):
         "`cargo test --release --test independent_generator` measures it (and requires ≥ 1 % somewhere),",
         "runs `rotorfmu diagnose --json` on every set and prints the table of verdicts.",
         "",
+    ] + _level_lines(level_entries) + [
         "## Monte-Carlo replicates",
         "",
         "```sh",
@@ -143,3 +144,66 @@ def render(entries, level_entries=()):
         "",
     ]
     return "\n".join(lines)
+
+
+def _level_lines(entries):
+    """The level-flight section: physics, conditions, sets (from level_manifest.json entries)."""
+    if not entries:
+        return []
+    sites = ", ".join(f"{name} {altitude:.0f} ft / {oat:.0f} °C" for name, altitude, oat in datasets.LEVEL_SITES)
+    masses = ", ".join(f"{m:.0f}" for m in datasets.LEVEL_MASSES)
+    speeds = datasets.LEVEL_SPEEDS_KT
+    lines = [
+        "## Level flight",
+        "",
+        "`tests/python/indep/level.py` trims a single main rotor aircraft in level flight with its own",
+        "blade-element rotor, integrated over 72 azimuths and the same 200 annuli (Johnson, *Helicopter",
+        "Theory*, 1980, ch. 5; Leishman, *Principles of Helicopter Aerodynamics*, 2006, ch. 5):",
+        "",
+        "| part | form |",
+        "|---|---|",
+        "| frame | tip-path plane tilted forward by α; blades flap with it, only the coning β_0 is left: U_P = λ + μβ_0 cos ψ |",
+        "| inflow | uniform Glauert, λ = μ tan α + C_T/(2√(μ² + λ²)) (Leishman eq 2.122) |",
+        "| section | U_T = r + μ sin ψ, U_R = μ cos ψ; lift from (U_T, U_P), c_l = aα to ±c_l,max; drag along the whole velocity (U_T, U_R, U_P), the file's polar (yawed-flow drag); reverse flow: no lift, drag d0 |",
+        "| rotor forces | C_T, C_Q, C_H (H from F_x sin ψ + F_r cos ψ, F_r with −β_0 F_z) as azimuth means of radial sums |",
+        "| trim | Newton on (θ_0.75, θ_1c, θ_1s) for C_T and zero first-harmonic flap moment; coning β_0 = (γ/a)⟨∫F_z r dr⟩ (central hinge) |",
+        "| force balance | T sin α = D + H cos α, T cos α = W + H sin α, D = ½ρV²f (Leishman §5.2) |",
+        "| power | main-rotor shaft power ΩQ; tail rotor and drivetrain as in hover when hidden (Glauert edgewise inflow on the tail rotor) |",
+        "",
+        "Known answers: the hover limit is uniform-inflow momentum theory; the force balance holds at the",
+        "trim; with a constant-drag section the power is the energy method T v_i + σc_d0/8 (1 + 4.65μ²)",
+        "ρAV_T³ + DV within 0.5 % up to μ 0.29.",
+        "",
+        f"Conditions (conditions seed {datasets.LEVEL_CONDITIONS_SEED}): {sites}; gross weights {masses} kg;",
+        f"true airspeed {speeds[0]:.0f} … {speeds[-1]:.0f} kt in {speeds[1] - speeds[0]:.0f}-kt steps, one sweep per weight",
+        f"(8 kg of fuel between points) — {len(datasets.LEVEL_SITES) * len(datasets.LEVEL_MASSES) * len(speeds)} rows.",
+        "Scatter: altitude ±15 ft, OAT ±1.2 °C, weight ±2 kg, airspeed ±0.5 kt. Columns: `site [-]`,",
+        "`pressure_altitude [ft]`, `oat [degC]`, `mass [kg]`, `airspeed [kt]`, `power [kW]` (main-rotor",
+        "shaft power, no collective column). What each set hides is in `level_manifest.json`.",
+        "",
+        "| set | kind | hidden | expected (catalog) | base | noise | seed |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for entry in entries:
+        expected = "; ".join(
+            f"`{e['effect']}` " + ", ".join(f"{k} = {v:g} m²" for k, v in e["parameters"].items())
+            for e in entry["expected"]
+        ) or "nothing: consistent within tolerance"
+        base = "BARE" if entry["base_effects"] == datasets.BARE else "BARE,-parasite_drag"
+        lines.append(
+            f"| `{entry['file']}` | {entry['kind']} | {entry['description']} | {expected} | {base} "
+            f"| {entry['power_noise'] * 100:.1f}% | {entry['seed']} |"
+        )
+    lines += [
+        "",
+        "`BARE` here leaves the aircraft file's `parasite_drag` and `radial_flow_drag` on.",
+        "`tests/independent_level_flight.rs` measures the base's model-form error on the noise-free",
+        "null and runs `rotorfmu diagnose --json` on both sets:",
+        "",
+        "```sh",
+        "rotorfmu compare --aircraft examples/aircraft/t625_class.toml --data tests/data/independent/noise_free/t625_level_null.csv --effects $BARE",
+        "rotorfmu diagnose --aircraft examples/aircraft/t625_class.toml --data tests/data/independent/t625_level_parasite.csv --effects $BARE,-parasite_drag",
+        "```",
+        "",
+    ]
+    return lines
