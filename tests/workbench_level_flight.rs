@@ -1,7 +1,7 @@
 //! The workbench on level-flight data: points with an airspeed are trimmed in level flight (force
 //! balance with fuselage drag), so `diagnose` can name a missing parasite area and recover it.
-//! The data are synthetic from this model (`synth`); the independent generator
-//! (`tests/python/indep/`) is hover-only, so it cannot test this.
+//! The data are synthetic from this model (`synth`); the same claim on data from the independent
+//! generator's level-flight sets is `tests/independent_level_flight.rs`.
 
 use serde_json::Value;
 use std::path::PathBuf;
