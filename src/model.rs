@@ -792,6 +792,15 @@ impl Rotorcraft {
             tip_loss_strength: self.bemt_tip_loss(),
             load_factor: self.physics.inflow_load_factor,
             multiplier: flows[i].induced_multiplier,
+            section_hooks: (!self.physics.hooks.section.is_empty()).then(|| {
+                let (air, r) = (&op.condition.air, &self.rotors[i]);
+                crate::inflow::bemt::BemtSectionHooks {
+                    hooks: &self.physics.hooks.section,
+                    tip_mach: op.sections[i].tip_mach,
+                    reynolds_unit: air.density * op.omega[i] * r.radius * r.radius
+                        / crate::effects::hooks::air_viscosity(air.temperature),
+                }
+            }),
         };
         let received = crate::inflow::bemt::padthe_coupling(
             [&rotor(0), &rotor(1)],

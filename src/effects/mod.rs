@@ -16,6 +16,7 @@ pub mod hooks;
 pub mod induced_power_advance;
 pub mod induced_power_factor;
 pub mod parasite_drag;
+pub mod prandtl_glauert;
 pub mod profile_drag_rise;
 pub mod radial_flow_drag;
 pub mod rotor_interference;
@@ -143,6 +144,7 @@ fn built_in() -> Vec<&'static dyn Effect> {
         &parasite_drag::ParasiteDrag,
         &induced_power_advance::InducedPowerAdvance,
         &radial_flow_drag::RadialFlowDrag,
+        &prandtl_glauert::PrandtlGlauert,
     ]
 }
 

@@ -7,6 +7,7 @@
 //! no states to carry λ̄, [`padthe_coupling`] solves the two rotors' means to a fixed point.
 
 use super::{DiscFlow, InflowModel};
+use crate::effects::hooks::{SectionCoefficients, SectionState};
 use crate::rotor::{InducedField, RotorGrid, RotorLoads};
 
 /// BEMT. `tip_loss_strength` = Some(1.0) applies Prandtl's F; None is ideal (F = 1).
@@ -122,6 +123,76 @@ impl Annulus {
     }
 }
 
+/// Where an annulus balance meets the effects' section hooks: the station's flow besides its
+/// pitch, so that the hooks can see r/R, α, Mach and Reynolds number as in the element sweep.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AnnulusSection {
+    /// Tip Mach number ΩR/a.
+    pub tip_mach: f64,
+    /// Reynolds number of the station at unit velocity (ΩR): ρ ΩR c / μ.
+    pub reynolds_at_tip_speed: f64,
+}
+
+impl Annulus {
+    /// λ_i with the lift the section hooks give (Leishman eqs 3.131–3.140 with c_l from the
+    /// hooks): the annulus is solved with the lift slope a·s, s = c_l,hooked / (a α) the hooks'
+    /// factor on the linear lift at the station's α, Mach and Reynolds number, and s is
+    /// iterated to a fixed point (α, U and so s move with the inflow). A hook that scales c_l
+    /// by f gives exactly the balance with the slope f·a. Where the linear lift is zero (α = 0)
+    /// a factor is undefined and the plain slope stands. The balance stays linear up to stall,
+    /// as without hooks; NaN when the factor does not settle.
+    pub fn self_induced_hooked(
+        &self,
+        r: f64,
+        local_solidity: f64,
+        theta: f64,
+        section: &AnnulusSection,
+        adjust: impl Fn(&SectionState, &mut SectionCoefficients),
+    ) -> f64 {
+        let factor_at = |induced: f64| {
+            let seen = self.freestream + self.multiplier * (induced + self.interference);
+            let alpha = theta - seen.atan2(r);
+            let u = r.hypot(seen);
+            let linear = self.lift_curve_slope * alpha;
+            if linear.abs() < 1e-300 {
+                return 1.0;
+            }
+            let mut coefficients = SectionCoefficients {
+                lift: linear,
+                drag: 0.0,
+            };
+            let state = SectionState {
+                radius: r,
+                alpha,
+                mach: section.tip_mach * u,
+                reynolds: section.reynolds_at_tip_speed * u,
+            };
+            adjust(&state, &mut coefficients);
+            coefficients.lift / linear
+        };
+        let with_factor = |factor: f64| {
+            Annulus {
+                lift_curve_slope: self.lift_curve_slope * factor,
+                ..*self
+            }
+            .self_induced(r, local_solidity, theta)
+        };
+        let mut induced = self.self_induced(r, local_solidity, theta);
+        for _ in 0..50 {
+            let factor = factor_at(induced);
+            if !factor.is_finite() {
+                return f64::NAN;
+            }
+            let next = with_factor(factor);
+            if (next - induced).abs() <= 1e-14 + 1e-12 * next.abs() {
+                return next;
+            }
+            induced = next;
+        }
+        f64::NAN
+    }
+}
+
 /// λ = g(λ) of the BEMT tip-loss balance from `start` (g at F = 1), `floor` being g at the
 /// smallest F. The plain iteration converges in 3–5 passes (Leishman) but can cycle near zero
 /// lift or in steep climb; then bisection on g(λ) − λ, which changes sign between g's values at
@@ -183,6 +254,18 @@ pub struct BemtRotor<'a> {
     pub load_factor: f64,
     /// κ on the induced velocity × ground effect (what the blades see).
     pub multiplier: f64,
+    /// The effects' section hooks on this rotor (their lift enters the annuli), or None.
+    pub section_hooks: Option<BemtSectionHooks<'a>>,
+}
+
+/// One rotor's section hooks with what they need to see the flow at a station.
+#[derive(Debug, Clone, Copy)]
+pub struct BemtSectionHooks<'a> {
+    pub hooks: &'a [std::sync::Arc<dyn crate::effects::hooks::SectionHook>],
+    /// Tip Mach number ΩR/a.
+    pub tip_mach: f64,
+    /// ρ ΩR R / μ: the Reynolds number of unit velocity (ΩR) and unit chord (R).
+    pub reynolds_unit: f64,
 }
 
 impl BemtRotor<'_> {
@@ -207,7 +290,23 @@ impl BemtRotor<'_> {
             let sigma = g.local_solidity[i] * lift_weight(g.r[i], g.dr[i], self.lift_cutoff);
             let theta = self.collective + g.twist[i];
             let weight = g.r[i] * g.dr[i];
-            sum += annulus.self_induced(g.r[i], sigma, theta) * weight;
+            let induced = match &self.section_hooks {
+                None => annulus.self_induced(g.r[i], sigma, theta),
+                Some(h) => {
+                    let chord =
+                        g.local_solidity[i] * std::f64::consts::PI / f64::from(g.blade_count);
+                    let section = AnnulusSection {
+                        tip_mach: h.tip_mach,
+                        reynolds_at_tip_speed: h.reynolds_unit * chord,
+                    };
+                    annulus.self_induced_hooked(g.r[i], sigma, theta, &section, |s, c| {
+                        for hook in h.hooks {
+                            hook.adjust(s, c);
+                        }
+                    })
+                }
+            };
+            sum += induced * weight;
             area += weight;
         }
         sum / area
@@ -290,6 +389,7 @@ mod tests {
                 tip_loss_strength: None,
                 load_factor: 1.0,
                 multiplier: 1.0,
+                section_hooks: None,
             };
             let [l12, l21] = padthe_coupling([&rotor, &rotor], [k, k]);
             assert!((l12 - l21).abs() < 1e-15, "{l12} {l21}");
@@ -386,6 +486,7 @@ mod tests {
             tip_loss_strength: None,
             load_factor: 1.0,
             multiplier: 1.0,
+            section_hooks: None,
         };
         let full = rotor(1.0).mean_self_induced(0.0);
         let b = 0.95; // on a station boundary of the 400-annulus grid
@@ -413,6 +514,7 @@ mod tests {
             tip_loss_strength: Some(1.0),
             load_factor: 1.0,
             multiplier: 1.0,
+            section_hooks: None,
         };
         let lower = BemtRotor {
             collective: 0.12,
@@ -444,6 +546,7 @@ mod tests {
                 tip_loss_strength: None,
                 load_factor,
                 multiplier: 1.0,
+                section_hooks: None,
             }
             .mean_self_induced(0.0)
         };

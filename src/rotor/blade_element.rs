@@ -230,6 +230,32 @@ fn evaluate_impl<const HUB_FORCES: bool>(
                 tip_loss_strength,
                 blade_count: grid.blade_count,
             };
+            // With section hooks the annuli balance the hooked lift (`Annulus::self_induced_hooked`).
+            if let Some(hooks) = crate::effects::hooks::active_section() {
+                return sweep::<HUB_FORCES, _>(
+                    grid,
+                    input,
+                    lift_out,
+                    true,
+                    BEMT_ELEMENT_COST,
+                    |_, r, i, _, _| {
+                        let theta = input.collective + grid.twist[i];
+                        let sigma = grid.local_solidity[i]
+                            * crate::inflow::bemt::lift_weight(r, grid.dr[i], input.lift_cutoff);
+                        let chord = grid.local_solidity[i] * std::f64::consts::PI
+                            / f64::from(grid.blade_count);
+                        let section = crate::inflow::bemt::AnnulusSection {
+                            tip_mach: input.section.tip_mach,
+                            reynolds_at_tip_speed: hooks.reynolds_unit * chord,
+                        };
+                        let induced =
+                            annulus.self_induced_hooked(r, sigma, theta, &section, |s, c| {
+                                hooks.adjust(s, c)
+                            });
+                        multiplier * (induced + interference)
+                    },
+                );
+            }
             sweep::<HUB_FORCES, _>(
                 grid,
                 input,

@@ -9,8 +9,9 @@
 //! Aerodynamics*, 2006, eqs 3.131–3.140).
 
 use crate::effects::tip_loss;
+use crate::effects::{SectionCoefficients, SectionState};
 use crate::inflow::InflowChoice;
-use crate::inflow::bemt::Annulus;
+use crate::inflow::bemt::{Annulus, AnnulusSection};
 use crate::model::Rotorcraft;
 use serde::Serialize;
 
@@ -24,6 +25,9 @@ pub struct SpanwiseRow {
     pub collective: f64,
     pub r: f64,
     pub section_lift_coefficient: f64,
+    /// Tip Mach number of the run, when the file has a `tip_mach` column (the section hooks'
+    /// Mach number; without one, that of the aircraft file's rotor speed at sea level).
+    pub tip_mach: Option<f64>,
 }
 
 /// The rows of a spanwise file.
@@ -101,6 +105,7 @@ pub fn parse_spanwise(text: &str, file: &str) -> Result<SpanwiseSet, String> {
     };
     let run_col = find(&["run", "run_id", "table"]);
     let speed_col = find(&["rpm", "rotor_speed", "tip_mach", "tip_speed"]);
+    let tip_mach_col = find(&["tip_mach"]);
     let mut rows = Vec::new();
     for (i, line) in lines {
         if line.trim().is_empty() {
@@ -144,6 +149,9 @@ pub fn parse_spanwise(text: &str, file: &str) -> Result<SpanwiseSet, String> {
             collective,
             r,
             section_lift_coefficient: number(cl_col, "section lift coefficient")?,
+            tip_mach: tip_mach_col
+                .map(|c| number(c, "tip Mach number"))
+                .transpose()?,
         });
     }
     if rows.is_empty() {
@@ -164,8 +172,21 @@ pub fn load_spanwise(path: &std::path::Path) -> Result<SpanwiseSet, String> {
 
 /// Section lift coefficient of the first rotor at r/R in hover at a collective (at 0.75 R),
 /// from the BEMT annulus balance with the model's tip loss and κ (Leishman eqs 3.131–3.140).
-/// Needs `inflow = "bemt"`: the other inflow models carry no per-annulus balance.
+/// Needs `inflow = "bemt"`: the other inflow models carry no per-annulus balance. Section
+/// hooks see the tip Mach number of the aircraft file's rotor speed at sea level
+/// ([`predicted_section_lift_at`] takes the run's).
 pub fn predicted_section_lift(model: &Rotorcraft, collective: f64, r: f64) -> Result<f64, String> {
+    predicted_section_lift_at(model, collective, r, None)
+}
+
+/// [`predicted_section_lift`] at a run's tip Mach number (sea-level air): the effects' section
+/// hooks change c_l in the annulus balance and in the element, as in the sweep.
+pub fn predicted_section_lift_at(
+    model: &Rotorcraft,
+    collective: f64,
+    r: f64,
+    tip_mach: Option<f64>,
+) -> Result<f64, String> {
     if model.inflow_choice() != InflowChoice::Bemt {
         return Err("spanwise c_l is predicted by BEMT only: set inflow = \"bemt\"".into());
     }
@@ -189,12 +210,50 @@ pub fn predicted_section_lift(model: &Rotorcraft, collective: f64, r: f64) -> Re
     let twist_rate = spec.twist_deg.to_radians() / (1.0 - r0).max(1e-9);
     let theta = collective + twist_rate * (r - 0.75);
     let sigma = spec.blade_count as f64 * spec.chord_at(r) / (std::f64::consts::PI * spec.radius);
-    let induced = annulus.self_induced(r, sigma, theta);
+    let hooks = &physics.hooks.section;
+    // Sea-level air at the run's tip Mach number: the flow the hooks see.
+    let air = crate::atmosphere::AirState::isa(0.0, None).map_err(|e| e.to_string())?;
+    let tip_mach = tip_mach.unwrap_or_else(|| {
+        spec.rotor_speed_rpm * std::f64::consts::PI / 30.0 * spec.radius / air.speed_of_sound
+    });
+    let section = AnnulusSection {
+        tip_mach,
+        reynolds_at_tip_speed: air.density * tip_mach * air.speed_of_sound * spec.chord_at(r)
+            / crate::effects::hooks::air_viscosity(air.temperature),
+    };
+    let adjust = |s: &SectionState, c: &mut SectionCoefficients| {
+        for hook in hooks {
+            hook.adjust(s, c);
+        }
+    };
+    let induced = if hooks.is_empty() {
+        annulus.self_induced(r, sigma, theta)
+    } else {
+        annulus.self_induced_hooked(r, sigma, theta, &section, adjust)
+    };
     if !induced.is_finite() {
         return Err(format!("the BEMT balance did not settle at r/R = {r}"));
     }
-    let alpha = theta - (physics.induced_power_factor * induced).atan2(r);
-    Ok((spec.lift_curve_slope * alpha).clamp(-spec.cl_max, spec.cl_max))
+    let seen = physics.induced_power_factor * induced;
+    let alpha = theta - seen.atan2(r);
+    let linear = (spec.lift_curve_slope * alpha).clamp(-spec.cl_max, spec.cl_max);
+    if hooks.is_empty() {
+        return Ok(linear);
+    }
+    // The element's c_l: the hooks on the linear lift, as the sweep applies them.
+    let u = r.hypot(seen);
+    let mut coefficients = SectionCoefficients {
+        lift: linear,
+        drag: spec.drag_polar.cd(alpha),
+    };
+    let state = SectionState {
+        radius: r,
+        alpha,
+        mach: section.tip_mach * u,
+        reynolds: section.reynolds_at_tip_speed * u,
+    };
+    adjust(&state, &mut coefficients);
+    Ok(coefficients.lift)
 }
 
 /// One station beside its prediction.
@@ -257,7 +316,7 @@ pub fn compare_spanwise(
         let mut collective = 0.0;
         for row in set.rows.iter().filter(|r| r.run == id) {
             collective = row.collective;
-            let predicted = predicted_section_lift(model, row.collective, row.r)
+            let predicted = predicted_section_lift_at(model, row.collective, row.r, row.tip_mach)
                 .map_err(|e| format!("{}: line {}: {e}", set.file, row.line))?;
             points.push(SpanwisePoint {
                 line: row.line,

@@ -13,7 +13,7 @@ use crate::model::Rotorcraft;
 use crate::workbench::diagnose::{ModelBase, ParameterRef, fitted_parameters_of_form};
 use crate::workbench::fit::{FitError, FitProblem, ParameterBounds};
 use crate::workbench::measurements::{MeasurementSet, TestPoint};
-use crate::workbench::spanwise::{SpanwiseRow, SpanwiseSet, predicted_section_lift};
+use crate::workbench::spanwise::{SpanwiseRow, SpanwiseSet, predicted_section_lift_at};
 use crate::workbench::stand::{NOT_ON_A_STAND, STAND_QUANTITIES, predict_stand};
 use crate::workbench::stats::{NoiseScale, aicc, holm_adjust, nested_f_test};
 use serde::Serialize;
@@ -138,7 +138,7 @@ fn model_values(model: &Rotorcraft, data: &StandData) -> Vec<f64> {
             }
             Row::Section { row, .. } => {
                 let s = &data.spanwise[*row];
-                predicted_section_lift(model, s.collective, s.r).unwrap_or(f64::NAN)
+                predicted_section_lift_at(model, s.collective, s.r, s.tip_mach).unwrap_or(f64::NAN)
             }
         })
         .collect()
@@ -564,10 +564,11 @@ pub fn diagnose_stand(
             "the base model does not predict every row ({}): {}",
             data.key(i),
             match &data.rows[i] {
-                Row::Section { row, .. } => predicted_section_lift(
+                Row::Section { row, .. } => predicted_section_lift_at(
                     model,
                     data.spanwise[*row].collective,
-                    data.spanwise[*row].r
+                    data.spanwise[*row].r,
+                    data.spanwise[*row].tip_mach,
                 )
                 .err()
                 .unwrap_or_default(),
