@@ -39,7 +39,7 @@ pub struct SectionCoefficients {
 
 /// An effect on the section aerodynamics at every blade element (forward flow only; in the
 /// reverse-flow region the kernel keeps c_l = 0, c_d = d0). A BEMT annulus balance solves its
-/// inflow with the linear lift; the hooked c_l acts on the element loads.
+/// inflow with the hooked c_l ([`crate::inflow::bemt::Annulus::self_induced_hooked`]).
 pub trait SectionHook: Debug + Send + Sync {
     /// Change the coefficients at one element (add to them, or replace them).
     fn adjust(&self, state: &SectionState, coefficients: &mut SectionCoefficients);
