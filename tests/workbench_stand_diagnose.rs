@@ -336,3 +336,39 @@ fn castles_gray_one_rotor_of_the_shared_file_compares_and_diagnoses() {
         "{err}"
     );
 }
+
+#[test]
+fn castles_gray_6ft_constant_chord_kappa_is_the_near_zero_thrust_weights_and_goes_with_a_floor() {
+    // Relative noise alone gives the C_T < 0.001 points the largest weights and names κ; an
+    // absolute floor of 0.0001 in C_T (in quadrature with 7 %) leaves nothing named.
+    let data = format!("{DATA}castles_gray_hover.csv");
+    let aircraft = format!("{AIRCRAFT}castles_gray_6ft_constant_chord.toml");
+    let args = [
+        "diagnose",
+        "--aircraft",
+        &aircraft,
+        "--data",
+        &data,
+        "--where",
+        "rotor=6ft_constant_chord",
+        "--json",
+        "--noise",
+    ];
+    let relative = json(&[&args[..], &["all=7%"]].concat());
+    assert_eq!(
+        relative["verdict_label"].as_str(),
+        Some("induced_power_factor"),
+        "{}",
+        relative["verdict_sentence"]
+    );
+    let floored = json(&[&args[..], &["all=7%,thrust_coefficient=7%+0.0001"]].concat());
+    assert!(
+        floored["verdict_label"].is_null(),
+        "{}",
+        floored["verdict_sentence"]
+    );
+    assert_eq!(
+        floored["diagnosis"]["noise"]["floors"]["thrust_coefficient"].as_f64(),
+        Some(0.0001)
+    );
+}

@@ -73,7 +73,8 @@ pub struct DiagnoseArgs {
     pub spanwise: Option<PathBuf>,
     /// Test-stand data: one standard deviation per measured quantity, e.g.
     /// `thrust_coefficient=2%,power_coefficient_at_thrust=1%,section_lift_coefficient=0.02`
-    /// (`all=` for every load; default 2 % of each load, 0.02 in c_l).
+    /// (`all=` for every load; default 2 % of each load, 0.02 in c_l); `thrust_coefficient=2%+0.0001`
+    /// adds an absolute floor in the quantity's unit (in quadrature).
     #[arg(long)]
     pub noise: Option<String>,
     #[command(flatten)]

@@ -31,6 +31,10 @@ pub struct StandNoise {
     /// Fraction of the measured value, by quantity key; `default_fraction` for the rest.
     pub fractions: BTreeMap<String, f64>,
     pub default_fraction: f64,
+    /// Absolute floor by quantity key, in the quantity's own unit (`thrust_coefficient=2%+0.0001`):
+    /// σ = √((fraction · measured)² + floor²), so that near-zero loads do not get the largest weights.
+    #[serde(skip_serializing_if = "BTreeMap::is_empty")]
+    pub floors: BTreeMap<String, f64>,
     /// Section lift coefficient (absolute).
     pub section_lift_coefficient: f64,
 }
@@ -43,6 +47,7 @@ impl Default for StandNoise {
         Self {
             fractions: BTreeMap::new(),
             default_fraction: 0.02,
+            floors: BTreeMap::new(),
             section_lift_coefficient: 0.02,
         }
     }
@@ -56,6 +61,20 @@ impl StandNoise {
             let (key, value) = item.split_once('=').ok_or_else(|| {
                 format!("'{item}': use quantity=value, e.g. thrust_coefficient=2%")
             })?;
+            // `FRACTION+FLOOR`: a relative part and an absolute floor (integrated loads only).
+            let (value, floor) = match value.split_once('+') {
+                Some((relative, floor)) => {
+                    let f: f64 = floor
+                        .trim()
+                        .parse()
+                        .map_err(|_| format!("'{item}': the floor '{floor}' is not a number"))?;
+                    if !(f.is_finite() && f > 0.0) {
+                        return Err(format!("'{item}': the floor must be positive"));
+                    }
+                    (relative, Some(f))
+                }
+                None => (value, None),
+            };
             let (number, percent) = match value.trim().strip_suffix('%') {
                 Some(v) => (v, true),
                 None => (value.trim(), false),
@@ -68,11 +87,20 @@ impl StandNoise {
             if !(v.is_finite() && v > 0.0) {
                 return Err(format!("'{item}': the noise must be positive"));
             }
-            match key.trim() {
+            let key = key.trim();
+            if floor.is_some() && !STAND_QUANTITIES.iter().any(|q| q.key == key) {
+                return Err(format!(
+                    "'{item}': a floor (+value) is given per integrated quantity, in its own unit"
+                ));
+            }
+            match key {
                 "section_lift_coefficient" | "cl" => noise.section_lift_coefficient = v,
                 "all" => noise.default_fraction = v,
                 k if STAND_QUANTITIES.iter().any(|q| q.key == k) => {
                     noise.fractions.insert(k.to_string(), v);
+                    if let Some(f) = floor {
+                        noise.floors.insert(k.to_string(), f);
+                    }
                 }
                 k => {
                     let known: Vec<&str> = STAND_QUANTITIES.iter().map(|q| q.key).collect();
@@ -84,6 +112,15 @@ impl StandNoise {
             }
         }
         Ok(noise)
+    }
+
+    /// One standard deviation of a measured value of a quantity.
+    pub fn sigma(&self, key: &str, measured: f64) -> f64 {
+        let relative = self.fraction(key) * measured;
+        match self.floors.get(key) {
+            Some(floor) => relative.hypot(*floor),
+            None => relative,
+        }
     }
 
     /// Fraction for a quantity key.
@@ -169,7 +206,7 @@ impl StandData {
                             point,
                             quantity,
                             measured,
-                            sigma: noise.fraction(q.key) * measured,
+                            sigma: noise.sigma(q.key, measured),
                         });
                     }
                 }
@@ -945,5 +982,19 @@ mod tests {
                 .contains("unknown")
         );
         assert!(StandNoise::parse("thrust=-1%").is_err());
+    }
+
+    #[test]
+    fn noise_floor_adds_in_quadrature_per_quantity() {
+        let n = StandNoise::parse("thrust_coefficient=2%+0.0001,all=7%").unwrap();
+        // Known answer: 2 % of 0.005 is 0.0001, so σ = √2 · 0.0001.
+        let sigma = n.sigma("thrust_coefficient", 0.005);
+        assert!((sigma - 2f64.sqrt() * 1e-4).abs() < 1e-18, "{sigma}");
+        // The floor dominates near zero; other quantities keep the plain fraction.
+        assert!((n.sigma("thrust_coefficient", 1e-6) - 1e-4).abs() < 1e-9);
+        assert_eq!(n.sigma("power_coefficient_at_thrust", 0.001), 0.07 * 0.001);
+        assert!(StandNoise::parse("thrust_coefficient=2%+-1").is_err());
+        assert!(StandNoise::parse("all=2%+0.001").is_err());
+        assert!(StandNoise::parse("cl=0.02+0.01").is_err());
     }
 }
