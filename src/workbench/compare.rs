@@ -10,7 +10,7 @@ use crate::inflow::InflowChoice;
 use crate::model::{FlightCondition, Rotorcraft};
 use crate::trim::level_flight::trim_level_flight_near;
 use crate::trim::{trim, trim_at};
-use crate::workbench::measurements::{MeasurementSet, TestPoint};
+use crate::workbench::measurements::{MeasurementSet, PowerBasis, TestPoint};
 use crate::workbench::partition::{
     Condition, ConditionData, DisplayUnit, PartitionOptions, Region, ResidualMeaning,
     find_failure_region,
@@ -109,8 +109,9 @@ pub fn predict_point(
     warm: Option<&PointPrediction>,
 ) -> Result<PointPrediction, String> {
     let condition = flight_condition(point)?;
+    let main_rotor_only = point.power_basis == PowerBasis::MainRotor;
     if condition.airspeed > 0.0 && model.inflow_choice() != InflowChoice::Bemt {
-        return predict_level_flight(model, &condition, warm);
+        return predict_level_flight(model, &condition, warm, main_rotor_only);
     }
     let result = match warm {
         Some(w) => {
@@ -131,7 +132,11 @@ pub fn predict_point(
         ));
     }
     Ok(PointPrediction {
-        power: result.power(),
+        power: if main_rotor_only {
+            result.loads.rotor_power
+        } else {
+            result.power()
+        },
         collective: result.collective,
         derived: derived_conditions(model, &condition, result.thrust()),
         states: result.states,
@@ -142,6 +147,7 @@ fn predict_level_flight(
     model: &Rotorcraft,
     condition: &FlightCondition,
     warm: Option<&PointPrediction>,
+    main_rotor_only: bool,
 ) -> Result<PointPrediction, String> {
     let start = warm.map(|w| w.states.as_slice());
     let t = trim_level_flight_near(model, condition, start).map_err(|e| e.to_string())?;
@@ -153,7 +159,12 @@ fn predict_level_flight(
         ));
     }
     Ok(PointPrediction {
-        power: t.power(),
+        // A measured main-rotor power is compared with the main rotor's shaft power alone.
+        power: if main_rotor_only {
+            t.power.main_rotor
+        } else {
+            t.power()
+        },
         collective: t.controls.collective,
         derived: derived_conditions(model, condition, t.thrust()),
         states: t.unknowns().as_slice().to_vec(),

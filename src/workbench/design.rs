@@ -159,6 +159,7 @@ pub fn candidate_conditions(
                             airspeed,
                             climb_rate: 0.0,
                             power: None,
+                            power_basis: Default::default(),
                             collective: None,
                             stand: Default::default(),
                         });

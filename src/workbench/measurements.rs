@@ -168,10 +168,13 @@ pub enum Quantity {
     TipMach,
     /// Test stand: figure of merit C_T^1.5/(√2 C_P).
     FigureOfMerit,
+    /// Flight: the main rotor's shaft power alone (no tail rotor, drivetrain losses or
+    /// accessories), predicted as such.
+    MainRotorPower,
 }
 
 impl Quantity {
-    pub const ALL: [Quantity; 19] = [
+    pub const ALL: [Quantity; 20] = [
         Quantity::Mass,
         Quantity::Weight,
         Quantity::PressureAltitude,
@@ -191,6 +194,7 @@ impl Quantity {
         Quantity::TipSpeed,
         Quantity::TipMach,
         Quantity::FigureOfMerit,
+        Quantity::MainRotorPower,
     ];
 
     /// Measured outputs of a test stand (what `compare` predicts on stand data).
@@ -226,6 +230,7 @@ impl Quantity {
             Quantity::TipSpeed => &["tip_speed"],
             Quantity::TipMach => &["tip_mach", "tip_mach_number", "m_tip"],
             Quantity::FigureOfMerit => &["figure_of_merit", "fm"],
+            Quantity::MainRotorPower => &["main_rotor_power", "mr_power"],
         }
     }
 
@@ -242,7 +247,7 @@ impl Quantity {
             Quantity::Density => Dimension::Density,
             Quantity::RotorSpeed => Dimension::AngularSpeed,
             Quantity::Airspeed | Quantity::ClimbRate => Dimension::Speed,
-            Quantity::Power => Dimension::Power,
+            Quantity::Power | Quantity::MainRotorPower => Dimension::Power,
             Quantity::Collective => Dimension::Angle,
             Quantity::Thrust => Dimension::Force,
             Quantity::Torque => Dimension::Torque,
@@ -341,7 +346,7 @@ impl Quantity {
             // ≈ ±20 000 ft/min.
             Quantity::ClimbRate => (-100.0, false, 100.0),
             // 1 W to 100 MW (six times the Mi-26's installed power).
-            Quantity::Power => (1.0, false, 1e8),
+            Quantity::Power | Quantity::MainRotorPower => (1.0, false, 1e8),
             Quantity::Collective => (-45f64.to_radians(), false, 45f64.to_radians()),
             // A stand may pull either way; 10 MN is ten times the largest rotor's thrust.
             Quantity::Thrust => (-1e7, false, 1e7),
@@ -620,13 +625,34 @@ pub struct TestPoint {
     pub airspeed: f64,
     /// \[m/s\]
     pub climb_rate: f64,
-    /// Measured power \[W\].
+    /// Measured power \[W\], on the basis [`TestPoint::power_basis`] says.
     pub power: Option<f64>,
+    /// What the measured power is: the engine-side power (a `power` column) or the main rotor's
+    /// shaft power alone (a `main_rotor_power` column).
+    #[serde(skip_serializing_if = "PowerBasis::is_engine")]
+    pub power_basis: PowerBasis,
     /// Measured collective \[rad\].
     pub collective: Option<f64>,
     /// Test-stand readings (all `None` in flight data).
     #[serde(skip_serializing_if = "StandReadings::is_empty")]
     pub stand: StandReadings,
+}
+
+/// What a measured power includes.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PowerBasis {
+    /// Engine side: main rotor(s), tail rotor, drivetrain losses and accessories.
+    #[default]
+    Engine,
+    /// The main rotor's (all lifting rotors') shaft power alone.
+    MainRotor,
+}
+
+impl PowerBasis {
+    pub fn is_engine(&self) -> bool {
+        *self == PowerBasis::Engine
+    }
 }
 
 /// What a test stand measures besides collective, power and rotor speed, as written (SI).
@@ -792,7 +818,13 @@ impl MeasurementSet {
                     Quantity::RotorSpeed => p.rotor_speed.unwrap_or(f64::NAN),
                     Quantity::Airspeed => p.airspeed,
                     Quantity::ClimbRate => p.climb_rate,
-                    Quantity::Power => p.power.unwrap_or(f64::NAN),
+                    Quantity::Power if p.power_basis == PowerBasis::Engine => {
+                        p.power.unwrap_or(f64::NAN)
+                    }
+                    Quantity::MainRotorPower if p.power_basis == PowerBasis::MainRotor => {
+                        p.power.unwrap_or(f64::NAN)
+                    }
+                    Quantity::Power | Quantity::MainRotorPower => f64::NAN,
                     Quantity::Collective => p.collective.unwrap_or(f64::NAN),
                     Quantity::Thrust => p.stand.thrust.unwrap_or(f64::NAN),
                     Quantity::ThrustCoefficient => p.stand.thrust_coefficient.unwrap_or(f64::NAN),
@@ -870,7 +902,10 @@ impl MeasurementSet {
     /// than a condition it was measured at.
     pub fn is_measured_output(&self, quantity: Quantity) -> bool {
         match self.kind {
-            MeasurementKind::Flight => matches!(quantity, Quantity::Power | Quantity::Collective),
+            MeasurementKind::Flight => matches!(
+                quantity,
+                Quantity::Power | Quantity::MainRotorPower | Quantity::Collective
+            ),
             MeasurementKind::Stand => Quantity::STAND_OUTPUTS.contains(&quantity),
         }
     }
@@ -885,6 +920,11 @@ impl MeasurementSet {
 
 fn mass_like(q: Quantity) -> bool {
     matches!(q, Quantity::Mass | Quantity::Weight)
+}
+
+/// Either measured power: a required power is met by an engine-side or a main-rotor column.
+fn power_like(q: Quantity) -> bool {
+    matches!(q, Quantity::Power | Quantity::MainRotorPower)
 }
 
 /// What the caller needs from the file.
@@ -1140,14 +1180,37 @@ pub fn parse_measurements(
         readers.push(reader);
     }
 
+    let has_column = |q: Quantity| {
+        columns
+            .iter()
+            .any(|c| matches!(c.kind, ColumnKind::Quantity(k) if k == q))
+    };
+    if has_column(Quantity::Power) && has_column(Quantity::MainRotorPower) {
+        notes.push(
+            "both a power and a main_rotor_power column: the power column (engine side) is the \
+             measured power; main_rotor_power is not compared"
+                .to_string(),
+        );
+    }
+
     // Required columns.
     for &q in &options.required {
         let present = columns.iter().any(|c| match c.kind {
-            ColumnKind::Quantity(k) => k == q || mass_like(k) && mass_like(q),
+            ColumnKind::Quantity(k) => {
+                k == q || mass_like(k) && mass_like(q) || power_like(k) && power_like(q)
+            }
             _ => false,
         });
         if !present {
             let mut accepted: Vec<&str> = q.names().to_vec();
+            if power_like(q) {
+                accepted = Quantity::Power
+                    .names()
+                    .iter()
+                    .chain(Quantity::MainRotorPower.names())
+                    .copied()
+                    .collect();
+            }
             if mass_like(q) {
                 accepted = Quantity::Mass
                     .names()
@@ -1346,12 +1409,18 @@ fn build_set(
         })
     };
     let mass_column = column_of(Quantity::Mass).or_else(|| column_of(Quantity::Weight));
+    // A `power` column is the engine-side power; without one, a `main_rotor_power` column is the
+    // measured power, predicted as the main rotor's shaft power.
+    let (power_column, power_basis) = match column_of(Quantity::Power) {
+        Some(c) => (Some(c), PowerBasis::Engine),
+        None => (column_of(Quantity::MainRotorPower), PowerBasis::MainRotor),
+    };
     let kind = detect_kind(&columns);
     let required = |q: Quantity| {
         options
             .required
             .iter()
-            .any(|r| *r == q || mass_like(*r) && mass_like(q))
+            .any(|r| *r == q || mass_like(*r) && mass_like(q) || power_like(*r) && power_like(q))
     };
 
     let mut defaults: Vec<DefaultApplied> = Vec::new();
@@ -1383,6 +1452,8 @@ fn build_set(
             // Outer None: no column; inner None: empty cell.
             let c = if mass_like(q) {
                 mass_column
+            } else if power_like(q) {
+                power_column
             } else {
                 column_of(q)
             }?;
@@ -1523,6 +1594,7 @@ fn build_set(
             airspeed,
             climb_rate,
             power,
+            power_basis,
             collective,
             stand,
         });
