@@ -1945,6 +1945,38 @@ mod tests {
         assert_eq!(set.grouping("site").unwrap().values, ["A", "B"]);
     }
 
+    #[test]
+    fn main_rotor_power_is_the_measured_power_on_its_own_basis() {
+        let required = [Quantity::Mass, Quantity::Power];
+        let set = parse_requiring(
+            "weight [lb],main_rotor_power [hp]\n16000,1000\n16000,\n",
+            &required,
+        )
+        .unwrap();
+        assert_eq!(
+            set.points.len(),
+            1,
+            "the empty power cell is rejected as required"
+        );
+        let p = &set.points[0];
+        assert_eq!(p.power_basis, PowerBasis::MainRotor);
+        assert!(close(p.power.unwrap(), 1000.0 * 745.699_872, 1e-8));
+        assert!(set.is_measured_output(Quantity::MainRotorPower));
+        assert!(set.condition_values("power").unwrap()[0].is_nan());
+        // An engine-side power column wins, and the other is named in a note.
+        let both = parse("mass [kg],power [kW],main_rotor_power [kW]\n5000,700,600\n").unwrap();
+        assert_eq!(both.points[0].power_basis, PowerBasis::Engine);
+        assert!(close(both.points[0].power.unwrap(), 700e3, 1e-12));
+        assert!(
+            both.notes
+                .iter()
+                .any(|n| n.contains("main_rotor_power is not compared"))
+        );
+        // Missing both: the error lists both names.
+        let e = parse_requiring("mass [kg],site [-]\n1,A\n", &required).unwrap_err();
+        assert!(e.to_string().contains("main_rotor_power"), "{e}");
+    }
+
     fn error_of(text: &str) -> MeasurementError {
         parse_requiring(text, &[Quantity::Power]).unwrap_err()
     }
