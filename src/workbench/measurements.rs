@@ -1413,7 +1413,11 @@ fn build_set(
     // measured power, predicted as the main rotor's shaft power.
     let (power_column, power_basis) = match column_of(Quantity::Power) {
         Some(c) => (Some(c), PowerBasis::Engine),
-        None => (column_of(Quantity::MainRotorPower), PowerBasis::MainRotor),
+        None => match column_of(Quantity::MainRotorPower) {
+            Some(c) => (Some(c), PowerBasis::MainRotor),
+            // No power at all (a conditions file): predictions are engine side.
+            None => (None, PowerBasis::Engine),
+        },
     };
     let kind = detect_kind(&columns);
     let required = |q: Quantity| {
@@ -1972,6 +1976,9 @@ mod tests {
                 .iter()
                 .any(|n| n.contains("main_rotor_power is not compared"))
         );
+        // No power column at all (a conditions file): engine side, as before.
+        let conditions = parse("mass [kg]\n5000\n").unwrap();
+        assert_eq!(conditions.points[0].power_basis, PowerBasis::Engine);
         // Missing both: the error lists both names.
         let e = parse_requiring("mass [kg],site [-]\n1,A\n", &required).unwrap_err();
         assert!(e.to_string().contains("main_rotor_power"), "{e}");
