@@ -239,9 +239,7 @@ fn evaluate_impl<const HUB_FORCES: bool>(
                     true,
                     BEMT_ELEMENT_COST,
                     |_, r, i, _, _| {
-                        let theta = input.collective + grid.twist[i];
-                        let sigma = grid.local_solidity[i]
-                            * crate::inflow::bemt::lift_weight(r, grid.dr[i], input.lift_cutoff);
+                        let (theta, sigma) = annulus_pitch_and_solidity(grid, input, r, i);
                         let chord = grid.local_solidity[i] * std::f64::consts::PI
                             / f64::from(grid.blade_count);
                         let section = crate::inflow::bemt::AnnulusSection {
@@ -263,11 +261,7 @@ fn evaluate_impl<const HUB_FORCES: bool>(
                 true,
                 BEMT_ELEMENT_COST,
                 |_, r, i, _, _| {
-                    // Axisymmetric by construction: the pitch here is the collective plus twist. An
-                    // element beyond a tip-loss cut-off carries no lift, so its annulus none either.
-                    let theta = input.collective + grid.twist[i];
-                    let sigma = grid.local_solidity[i]
-                        * crate::inflow::bemt::lift_weight(r, grid.dr[i], input.lift_cutoff);
+                    let (theta, sigma) = annulus_pitch_and_solidity(grid, input, r, i);
                     multiplier * (annulus.self_induced(r, sigma, theta) + interference)
                 },
             )
@@ -290,6 +284,22 @@ const SWEEP_OVERHEAD: u64 = 64;
 
 /// The element sweep for one induced-inflow law `induced(k, r, i, sin ψ, cos ψ)`, each element
 /// charged `cost` work units.
+/// An annulus's pitch and lifting solidity for the BEMT balance: axisymmetric by construction, so
+/// the pitch is the collective plus twist; an element beyond a tip-loss cut-off carries no lift,
+/// so its annulus none either.
+#[inline(always)]
+fn annulus_pitch_and_solidity(
+    grid: &RotorGrid,
+    input: &BladeElementInput<'_>,
+    r: f64,
+    i: usize,
+) -> (f64, f64) {
+    let theta = input.collective + grid.twist[i];
+    let sigma =
+        grid.local_solidity[i] * crate::inflow::bemt::lift_weight(r, grid.dr[i], input.lift_cutoff);
+    (theta, sigma)
+}
+
 #[inline(always)]
 fn sweep<const HUB_FORCES: bool, F: Fn(usize, f64, usize, f64, f64) -> f64>(
     grid: &RotorGrid,

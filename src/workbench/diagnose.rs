@@ -352,17 +352,27 @@ impl FitProblem for ModelFit<'_> {
         Ok(())
     }
     fn bounds(&self) -> Vec<ParameterBounds> {
-        self.specs()
-            .iter()
-            .map(|s| ParameterBounds::new(s.min, s.max))
-            .collect()
+        spec_bounds(&self.specs())
     }
     fn parameter_scales(&self) -> Vec<f64> {
-        self.specs()
-            .iter()
-            .map(|s| (s.max - s.min).abs().max(s.default.abs()) * 0.1)
-            .collect()
+        spec_scales(&self.specs())
     }
+}
+
+/// The fit's box: each catalog parameter's physical bounds.
+pub(crate) fn spec_bounds(specs: &[crate::effects::ParameterSpec]) -> Vec<ParameterBounds> {
+    specs
+        .iter()
+        .map(|s| ParameterBounds::new(s.min, s.max))
+        .collect()
+}
+
+/// Finite-difference scales: a tenth of the bounds' width (or of the default, if larger).
+pub(crate) fn spec_scales(specs: &[crate::effects::ParameterSpec]) -> Vec<f64> {
+    specs
+        .iter()
+        .map(|s| (s.max - s.min).abs().max(s.default.abs()) * 0.1)
+        .collect()
 }
 
 /// LM settings for residuals that come from trim (see the workbench notes): central differences

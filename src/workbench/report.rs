@@ -239,14 +239,19 @@ fn measured_vs_predicted(c: &Comparison) -> String {
         .iter()
         .filter_map(|p| Some((p.measured_power? / 1000.0, p.predicted_power / 1000.0)))
         .collect();
-    let all: Vec<f64> = pairs.iter().flat_map(|(a, b)| [*a, *b]).collect();
-    let axes = Axes::fit(&all, &all);
-    let mut s = frame(
-        &axes,
+    parity_plot(
+        &pairs,
         "measured vs predicted power",
         "measured [kW]",
         "predicted [kW]",
-    );
+    )
+}
+
+/// Measured against predicted, one dot per point, with the line of perfect agreement.
+fn parity_plot(pairs: &[(f64, f64)], title: &str, x_label: &str, y_label: &str) -> String {
+    let all: Vec<f64> = pairs.iter().flat_map(|(a, b)| [*a, *b]).collect();
+    let axes = Axes::fit(&all, &all);
+    let mut s = frame(&axes, title, x_label, y_label);
     let (lo, hi) = (axes.x.0.max(axes.y.0), axes.x.1.min(axes.y.1));
     let _ = write!(
         s,
@@ -256,7 +261,7 @@ fn measured_vs_predicted(c: &Comparison) -> String {
         axes.px(hi),
         axes.py(hi)
     );
-    for (m, p) in pairs {
+    for &(m, p) in pairs {
         s.push_str(&dot(&axes, m, p, "#1f5fa8"));
     }
     s.push_str("</svg>");
@@ -643,28 +648,12 @@ fn stand_measured_vs_predicted(c: &crate::workbench::stand::StandComparison, key
         .iter()
         .filter_map(|p| p.values.get(key).map(|v| (v.measured, v.predicted)))
         .collect();
-    let all: Vec<f64> = pairs.iter().flat_map(|(a, b)| [*a, *b]).collect();
-    let axes = Axes::fit(&all, &all);
-    let mut s = frame(
-        &axes,
+    parity_plot(
+        &pairs,
         &format!("measured vs predicted {key}"),
         "measured",
         "predicted",
-    );
-    let (lo, hi) = (axes.x.0.max(axes.y.0), axes.x.1.min(axes.y.1));
-    let _ = write!(
-        s,
-        "<line x1=\"{:.1}\" y1=\"{:.1}\" x2=\"{:.1}\" y2=\"{:.1}\" stroke=\"#2a2\" stroke-dasharray=\"4 3\"/>",
-        axes.px(lo),
-        axes.py(lo),
-        axes.px(hi),
-        axes.py(hi)
-    );
-    for (m, p) in pairs {
-        s.push_str(&dot(&axes, m, p, "#1f5fa8"));
-    }
-    s.push_str("</svg>");
-    s
+    )
 }
 
 /// One run: measured c_l (black dots) and each stage's prediction (a line per stage) along r/R.

@@ -10,7 +10,9 @@
 
 use crate::effects::{EffectSet, catalog};
 use crate::model::Rotorcraft;
-use crate::workbench::diagnose::{ModelBase, ParameterRef, fitted_parameters_of_form};
+use crate::workbench::diagnose::{
+    ModelBase, ParameterRef, fitted_parameters_of_form, spec_bounds, spec_scales,
+};
 use crate::workbench::fit::{FitError, FitProblem, ParameterBounds};
 use crate::workbench::measurements::{MeasurementSet, TestPoint};
 use crate::workbench::spanwise::{SpanwiseRow, SpanwiseSet, predicted_section_lift_at};
@@ -368,16 +370,10 @@ impl FitProblem for StandFit<'_> {
         Ok(())
     }
     fn bounds(&self) -> Vec<ParameterBounds> {
-        self.specs()
-            .iter()
-            .map(|s| ParameterBounds::new(s.min, s.max))
-            .collect()
+        spec_bounds(&self.specs())
     }
     fn parameter_scales(&self) -> Vec<f64> {
-        self.specs()
-            .iter()
-            .map(|s| (s.max - s.min).abs().max(s.default.abs()) * 0.1)
-            .collect()
+        spec_scales(&self.specs())
     }
 }
 
